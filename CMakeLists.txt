@@ -1,0 +1,28 @@
+# Abrasive waterjet machining co-simulation: two solvers and a coupler.
+cmake_minimum_required(VERSION 3.25)
+project(awjm LANGUAGES CXX VERSION 0.1.0)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# All dependencies come from Debian packages (see scripts/install_deps.sh).
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(cppzmq REQUIRED CONFIG)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Protobuf REQUIRED)
+find_package(GTest REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+enable_testing()
+
+add_subdirectory(protocol)
+add_subdirectory(sph_solver)
+add_subdirectory(fem_solver)
+add_subdirectory(coupler)
+add_subdirectory(tests)
