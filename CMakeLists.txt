@@ -1,6 +1,6 @@
 # Abrasive waterjet machining co-simulation: two solvers and a coupler.
 cmake_minimum_required(VERSION 3.25)
-project(awjm LANGUAGES CXX VERSION 0.1.0)
+project(awjm LANGUAGES C CXX VERSION 0.1.0)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -21,8 +21,6 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 enable_testing()
 
-add_subdirectory(protocol)
-add_subdirectory(sph_solver)
-add_subdirectory(fem_solver)
-add_subdirectory(coupler)
-add_subdirectory(tests)
+foreach(component protocol sph_solver fem_solver coupler tests)
+  add_subdirectory(${component})
+endforeach()

@@ -1,7 +1,7 @@
 # Each component's tests live in a folder of their own; system tests run the
 # three programs together.
 include(GoogleTest)
-foreach(dir protocol sph fem coupler system)
+foreach(dir protocol output sph fem coupler system)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
