@@ -21,6 +21,10 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 enable_testing()
 
+# AWJ_SKIP leaves parts out of a developer build (e.g. "output;fem_solver").
+set(AWJ_SKIP "" CACHE STRING "Parts to leave out of the build")
 foreach(component protocol sph_solver fem_solver coupler tests)
-  add_subdirectory(${component})
+  if(NOT component IN_LIST AWJ_SKIP)
+    add_subdirectory(${component})
+  endif()
 endforeach()

@@ -1,3 +1,33 @@
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/CMakeLists.txt)
-  add_subdirectory(output)
-endif()
+# Everything the three processes share: the wire messages and the case schema
+# (Protobuf, generated code stays here), the case reader, the ZeroMQ transport
+# and the output formats.
+# protoc runs from the project root so that generated code is included as
+# "protocol/x.pb.h", the same name the .proto imports use.
+set(generated)
+foreach(name case coupling)
+  list(APPEND generated ${PROJECT_BINARY_DIR}/protocol/${name}.pb.cc ${PROJECT_BINARY_DIR}/protocol/${name}.pb.h)
+endforeach()
+add_custom_command(
+  OUTPUT ${generated}
+  COMMAND protobuf::protoc -I ${PROJECT_SOURCE_DIR} --cpp_out ${PROJECT_BINARY_DIR}
+          protocol/case.proto protocol/coupling.proto
+  DEPENDS case.proto coupling.proto
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Generating the protocol's C++ code")
+add_library(protocol_messages STATIC ${generated})
+target_include_directories(protocol_messages PUBLIC ${PROJECT_BINARY_DIR})
+target_link_libraries(protocol_messages PUBLIC protobuf::libprotobuf)
+
+add_library(protocol_case STATIC case_file.cpp case_checks.cpp case_error.cpp command_line.cpp)
+target_include_directories(protocol_case PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(protocol_case PUBLIC protocol_messages)
+
+add_library(protocol_transport STATIC channel.cpp coupler_channel.cpp participant_channel.cpp participant_loop.cpp)
+target_include_directories(protocol_transport PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(protocol_transport PUBLIC protocol_messages cppzmq)
+
+foreach(part output)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST AWJ_SKIP)
+    add_subdirectory(${part})
+  endif()
+endforeach()

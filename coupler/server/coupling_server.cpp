@@ -1,0 +1,435 @@
+#include "coupler/server/coupling_server.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <limits>
+
+#include "protocol/output/atomic_file.hpp"
+#include "protocol/output/run_summary.hpp"
+
+namespace awj::coupler {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace po = protocol::output;
+
+/// Thrown once the run has been ended for everybody; carries nothing more.
+struct RunAborted {
+  std::string reason;
+};
+
+const char* role_name(wire::Role r) {
+  switch (r) {
+    case wire::PARTICLES: return "particles";
+    case wire::SURFACE: return "surface";
+    default: return "unspecified";
+  }
+}
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::chrono::milliseconds ms(double seconds) {
+  return std::chrono::milliseconds(static_cast<long long>(std::llround(seconds * 1000)));
+}
+
+const std::vector<std::string> kHistoryColumns = {
+    "time", "window", "sph_substeps", "fem_substeps", "force_x", "force_y", "force_z",
+    "normal_force_sum", "penalty_energy", "contact_work", "active_pairs", "particles_sent", "nodes_sent",
+    "sph_compute_s", "fem_compute_s", "contact_compute_s", "window_wall_s"};
+
+}  // namespace
+
+CouplingServer::CouplingServer(cases::Case c, ServerOptions options)
+    : case_(std::move(c)),
+      options_(std::move(options)),
+      endpoint_(options_.endpoint.empty() ? case_.coupling().endpoint() : options_.endpoint),
+      join_timeout_(ms(case_.coupling().join_timeout())),
+      silence_timeout_(ms(case_.coupling().silence_timeout())),
+      history_(options_.out_dir + "/coupler_history.h5", kHistoryColumns) {
+  const auto& w = case_.coupling().window();
+  policy_.largest_base = w.base() == cases::WindowPolicy::LARGEST_STABLE_STEP;
+  policy_.scale = w.scale();
+  policy_.max_window = w.has_max_window() ? w.max_window() : 0.0;
+  const auto& k = case_.coupling().contact();
+  policy_.approach_fraction = k.approach_fraction();
+  contact_params_.penalty_scale = k.penalty_scale();
+  contact_params_.damping_ratio = k.damping_ratio();
+  contact_params_.friction = k.friction();
+}
+
+CouplingServer::Peer* CouplingServer::find(const std::string& id) {
+  for (auto& p : peers_) if (p.id == id) return &p;
+  return nullptr;
+}
+
+CouplingServer::Peer* CouplingServer::find(wire::Role role) {
+  for (auto& p : peers_) if (p.role == role) return &p;
+  return nullptr;
+}
+
+std::string CouplingServer::describe(const Peer& p) const {
+  return "'" + p.name + "' (" + role_name(p.role) + ")";
+}
+
+void CouplingServer::abort_run(const std::string& reason) {
+  std::cerr << "coupler: error: " << reason << "\n";
+  wire::Envelope e;
+  e.mutable_error()->set_origin("coupler");
+  e.mutable_error()->set_reason(reason);
+  for (const auto& p : peers_) {
+    try {
+      channel_->send(p.id, e);
+    } catch (const std::exception&) {
+      // That peer is the one that is gone.
+    }
+  }
+  throw RunAborted{reason};
+}
+
+void CouplingServer::handle_stray(const protocol::Incoming& in) {
+  wire::Envelope e;
+  e.mutable_error()->set_origin("coupler");
+  e.mutable_error()->set_reason("this coupler already runs a case with its participants; start another coupler on another endpoint");
+  try {
+    channel_->send(in.peer, e);
+  } catch (const std::exception&) {
+  }
+}
+
+void CouplingServer::join() {
+  std::vector<wire::Role> needed;
+  if (case_.has_sph()) needed.push_back(wire::PARTICLES);
+  if (case_.has_fem()) needed.push_back(wire::SURFACE);
+  const auto deadline = Clock::now() + join_timeout_;
+  auto missing = [&] {
+    std::string m;
+    for (auto r : needed) if (!find(r)) m += std::string(m.empty() ? "" : ", ") + role_name(r);
+    return m;
+  };
+  while (!missing().empty()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    std::variant<protocol::Incoming, protocol::Disconnected> got;
+    try {
+      if (left.count() <= 0) throw protocol::Timeout("");
+      got = channel_->receive(left);
+    } catch (const protocol::Timeout&) {
+      abort_run("no " + missing() + " participant joined within " + std::to_string(join_timeout_.count() / 1000.0) +
+                " s at " + endpoint_ + "; start it with '--connect " + endpoint_ + "' (sph_solver for particles, " +
+                "fem_solver for surface) or raise coupling.join_timeout");
+    }
+    if (auto* d = std::get_if<protocol::Disconnected>(&got)) {
+      if (Peer* p = find(d->peer)) abort_run("lost participant " + describe(*p) + " before the run started");
+      continue;
+    }
+    auto& in = std::get<protocol::Incoming>(got);
+    wire::Envelope reply;
+    auto refuse = [&](const std::string& why) {
+      reply.mutable_error()->set_origin("coupler");
+      reply.mutable_error()->set_reason(why);
+      channel_->send(in.peer, reply);
+    };
+    if (!in.envelope.has_hello()) {
+      refuse("the first message must be Hello");
+      continue;
+    }
+    const wire::Hello& h = in.envelope.hello();
+    if (h.protocol_version() != protocol::kProtocolVersion) {
+      refuse("protocol version " + std::to_string(h.protocol_version()) + " is not supported; this coupler speaks v" +
+             std::to_string(protocol::kProtocolVersion));
+      abort_run("participant '" + h.name() + "' speaks protocol v" + std::to_string(h.protocol_version()) +
+                ", this coupler v" + std::to_string(protocol::kProtocolVersion));
+    }
+    if (std::find(needed.begin(), needed.end(), h.role()) == needed.end()) {
+      refuse(std::string("case '") + case_.title() + "' has no " + role_name(h.role()) + " part");
+      continue;
+    }
+    if (find(h.role())) {
+      refuse(std::string("a ") + role_name(h.role()) + " participant has already joined");
+      continue;
+    }
+    peers_.push_back(Peer{in.peer, h.role(), h.name().empty() ? in.peer : h.name()});
+    wire::Welcome& w = *reply.mutable_welcome();
+    w.set_protocol_version(protocol::kProtocolVersion);
+    w.set_case_title(case_.title());
+    w.set_end_time(case_.end_time());
+    w.set_output_interval(case_.output_interval());
+    if (h.role() == wire::PARTICLES) *w.mutable_particles_case() = case_.sph();
+    if (h.role() == wire::SURFACE) *w.mutable_surface_case() = case_.fem();
+    w.mutable_region()->set_unbounded(true);
+    w.mutable_window_policy()->set_description(
+        std::string("window = min(") + std::to_string(policy_.scale) + " x " +
+        (policy_.largest_base ? "largest" : "smallest") + " stable step, contact approach limit, max_window, time left)");
+    w.mutable_window_policy()->set_max_window(policy_.max_window);
+    channel_->send(in.peer, reply);
+    if (!options_.quiet) std::cerr << "coupler: " << describe(peers_.back()) << " joined\n";
+  }
+}
+
+bool CouplingServer::all_stated() const {
+  return std::all_of(peers_.begin(), peers_.end(), [](const Peer& p) { return p.has_state; });
+}
+
+void CouplingServer::collect_states() {
+  for (auto& p : peers_) p.has_state = false;
+  while (!all_stated()) {
+    std::variant<protocol::Incoming, protocol::Disconnected> got;
+    try {
+      got = channel_->receive(silence_timeout_);
+    } catch (const protocol::Timeout&) {
+      std::string silent;
+      for (const auto& p : peers_) if (!p.has_state) silent += (silent.empty() ? "" : ", ") + describe(p);
+      abort_run("participant " + silent + " sent no state for " + std::to_string(silence_timeout_.count() / 1000.0) +
+                " s (coupling.silence_timeout); it is hung or far too slow");
+    }
+    if (auto* d = std::get_if<protocol::Disconnected>(&got)) {
+      if (Peer* p = find(d->peer)) {
+        abort_run("lost participant " + describe(*p) + ": its connection closed (the process ended or was killed)");
+      }
+      continue;
+    }
+    auto& in = std::get<protocol::Incoming>(got);
+    Peer* p = find(in.peer);
+    if (!p) {
+      handle_stray(in);
+      continue;
+    }
+    if (in.envelope.has_error()) {
+      abort_run("participant " + describe(*p) + " failed: " + in.envelope.error().reason());
+    }
+    if (!in.envelope.has_state() || p->has_state) {
+      abort_run("participant " + describe(*p) + " broke protocol v1: expected one State per window");
+    }
+    p->state = std::move(*in.envelope.mutable_state());
+    p->has_state = true;
+  }
+  // Everybody must stand at the same time: the end of the window just done.
+  for (const auto& p : peers_) {
+    if (std::abs(p.state.time() - time_) > 1e-9 * std::max(time_, case_.end_time())) {
+      abort_run("participant " + describe(p) + " reports time " + std::to_string(p.state.time()) +
+                " s, but the window ended at " + std::to_string(time_) + " s; it must advance exactly to window_end");
+    }
+  }
+}
+
+void CouplingServer::run_window() {
+  const auto wall0 = Clock::now();
+  Peer* sph = find(wire::PARTICLES);
+  Peer* fem = find(wire::SURFACE);
+  particles_ = ParticleInterface{};
+  try {
+    if (sph) particles_from_wire(sph->state.particles(), particles_);
+    if (fem) surface_from_wire_.update(fem->state.surface(), surface_);
+  } catch (const ProtocolViolation& v) {
+    abort_run(std::string("a participant broke protocol v1: ") + v.what());
+  }
+
+  WindowInputs in;
+  for (const auto& p : peers_) in.stable_steps.push_back(p.state.stable_dt());
+  for (double s : in.stable_steps) {
+    if (!(s > 0) || !std::isfinite(s)) abort_run("a participant reported an invalid stable step " + std::to_string(s));
+  }
+  double r_min = 0, r_max = 0;
+  if (!particles_.radius.empty()) {
+    auto [lo, hi] = std::minmax_element(particles_.radius.begin(), particles_.radius.end());
+    r_min = *lo;
+    r_max = *hi;
+  }
+  in.min_contact_radius = fem ? r_min : 0.0;
+  in.closing_speed = (sph ? sph->state.particles().max_speed() : 0.0) + (fem ? fem->state.surface().max_speed() : 0.0);
+  in.time_left = case_.end_time() - time_;
+  const WindowChoice choice = choose_window(policy_, in);
+  const double dt = choice.window;
+
+  const auto c0 = Clock::now();
+  const bool touching = sph && fem && particles_.size() > 0 && !surface_.faces.empty();
+  const ContactResult* r = nullptr;
+  if (touching) r = &contact_.compute(particles_, surface_, contact_params_, dt);
+  const double contact_s = seconds_since(c0);
+  contact_seconds_ += contact_s;
+
+  wire::Envelope to_sph, to_fem;
+  double total[3] = {0, 0, 0};
+  double work = 0;
+  if (sph) {
+    wire::Advance& a = *to_sph.mutable_advance();
+    a.set_window(windows_);
+    a.set_window_start(time_);
+    a.set_window_end(time_ + dt);
+    if (r) {
+      forces_to_wire(r->particle_fx, r->particle_fy, r->particle_fz, a);
+    } else {
+      a.mutable_force()->Resize(3 * static_cast<int>(particles_.size()), 0.0);
+    }
+    wire::Box& b = *a.mutable_region();
+    if (fem && surface_.node_count() > 0) {
+      // Particles that can reach the surface before the next window ends.
+      const double margin = 2 * r_max + 3 * in.closing_speed * dt;
+      auto [xl, xh] = std::minmax_element(surface_.x.begin(), surface_.x.end());
+      auto [yl, yh] = std::minmax_element(surface_.y.begin(), surface_.y.end());
+      auto [zl, zh] = std::minmax_element(surface_.z.begin(), surface_.z.end());
+      b.set_lo_x(*xl - margin); b.set_hi_x(*xh + margin);
+      b.set_lo_y(*yl - margin); b.set_hi_y(*yh + margin);
+      b.set_lo_z(*zl - margin); b.set_hi_z(*zh + margin);
+    } else {
+      b.set_lo_x(1); b.set_hi_x(-1);  // empty: no surface to touch
+    }
+  }
+  if (fem) {
+    wire::Advance& a = *to_fem.mutable_advance();
+    a.set_window(windows_);
+    a.set_window_start(time_);
+    a.set_window_end(time_ + dt);
+    if (r) {
+      forces_to_wire(r->node_fx, r->node_fy, r->node_fz, a);
+    } else {
+      a.mutable_force()->Resize(3 * static_cast<int>(surface_.node_count()), 0.0);
+    }
+  }
+  if (r) {
+    for (int i = 0; i < 3; ++i) total[i] = r->total_force_on_surface[i];
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      work += r->particle_fx[i] * particles_.vx[i] + r->particle_fy[i] * particles_.vy[i] + r->particle_fz[i] * particles_.vz[i];
+    }
+    for (std::size_t n = 0; n < surface_.node_count(); ++n) {
+      work += r->node_fx[n] * surface_.vx[n] + r->node_fy[n] * surface_.vy[n] + r->node_fz[n] * surface_.vz[n];
+    }
+    work *= dt;
+  }
+  // Both participants advance concurrently under these forces.
+  try {
+    if (sph) channel_->send(sph->id, to_sph);
+    if (fem) channel_->send(fem->id, to_fem);
+  } catch (const protocol::PeerLost& l) {
+    abort_run(l.what());
+  }
+
+  for (int i = 0; i < 3; ++i) impulse_[i] += total[i] * dt;
+  contact_work_ += work;
+  peak_normal_force_ = std::max(peak_normal_force_, r ? r->normal_force_sum : 0.0);
+  const double t_start = time_;
+  time_ += dt;
+  ++windows_;
+
+  collect_states();  // the window's end
+  const double row[] = {t_start, dt,
+                        sph ? double(sph->state.substeps()) : 0.0, fem ? double(fem->state.substeps()) : 0.0,
+                        total[0], total[1], total[2],
+                        r ? r->normal_force_sum : 0.0, r ? r->penalty_energy : 0.0, contact_work_,
+                        r ? double(r->active_pairs) : 0.0, double(particles_.size()), double(surface_.node_count()),
+                        sph ? sph->state.compute_seconds() : 0.0, fem ? fem->state.compute_seconds() : 0.0,
+                        contact_s, seconds_since(wall0)};
+  history_.append(row);
+  if (time_ >= next_flush_) {
+    history_.flush();
+    next_flush_ += case_.output_interval();
+  }
+  write_progress(false);
+}
+
+void CouplingServer::stop_all(const std::string& reason) {
+  wire::Envelope stop;
+  stop.mutable_stop()->set_reason(reason);
+  for (const auto& p : peers_) channel_->send(p.id, stop);
+  std::size_t said = 0;
+  while (said < peers_.size()) {
+    std::variant<protocol::Incoming, protocol::Disconnected> got;
+    try {
+      got = channel_->receive(silence_timeout_);
+    } catch (const protocol::Timeout&) {
+      abort_run("a participant did not say Goodbye after Stop");
+    }
+    if (auto* d = std::get_if<protocol::Disconnected>(&got)) {
+      Peer* p = find(d->peer);
+      if (p && p->summary_json.empty()) abort_run("lost participant " + describe(*p) + " while stopping");
+      continue;
+    }
+    auto& in = std::get<protocol::Incoming>(got);
+    Peer* p = find(in.peer);
+    if (!p) continue;
+    if (in.envelope.has_error()) abort_run("participant " + describe(*p) + " failed: " + in.envelope.error().reason());
+    if (in.envelope.has_goodbye()) {
+      p->summary_json = in.envelope.goodbye().summary_json();
+      if (p->summary_json.empty()) p->summary_json = "{}";
+      ++said;
+    }
+  }
+}
+
+void CouplingServer::write_progress(bool force) {
+  const auto now = Clock::now();
+  if (!force && now - last_progress_ < std::chrono::milliseconds(500)) return;
+  last_progress_ = now;
+  const double wall = seconds_since(started_);
+  const double frac = time_ / case_.end_time();
+  const double rate = windows_ / std::max(wall, 1e-9);
+  const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
+  char line[256];
+  std::snprintf(line, sizeof line, "t = %.4e s  %5.1f %%  %7.0f windows/s  ETA %6.1f s  contact force %.4g N\n",
+                time_, 100 * frac, rate, eta,
+                history_.rows() ? std::hypot(history_.column(4).back(), history_.column(5).back(), history_.column(6).back()) : 0.0);
+  try {
+    po::atomic_write_text(options_.out_dir + "/progress.txt", line);
+  } catch (const std::exception&) {
+    // Progress is a courtesy; never fail a run over it.
+  }
+}
+
+void CouplingServer::write_summary(bool ok, const std::string& why) const {
+  po::RunSummary s;
+  s.set("program", "coupler");
+  s.set("case", case_.title());
+  s.set("ok", ok);
+  s.set("reason", why);
+  s.set("endpoint", endpoint_);
+  s.set("end_time", case_.end_time());
+  s.set("time_reached", time_);
+  s.set("windows", windows_);
+  s.set("wall_seconds", seconds_since(started_));
+  s.set("contact_seconds", contact_seconds_);
+  auto& k = s.object("results");
+  k.set("impulse_on_surface", std::vector<double>{impulse_[0], impulse_[1], impulse_[2]});
+  k.set("contact_work", contact_work_);
+  k.set("peak_normal_force_sum", peak_normal_force_);
+  auto& parts = s.object("participants");
+  for (const auto& p : peers_) parts.set(p.name, role_name(p.role));
+  s.write(options_.out_dir + "/coupler_summary.json");
+  if (!options_.quiet) std::cout << s.to_string() << "\n";
+}
+
+int CouplingServer::run() {
+  started_ = Clock::now();
+  last_progress_ = started_ - std::chrono::seconds(1);
+  next_flush_ = case_.output_interval();
+  try {
+    protocol::ChannelOptions copts;
+    copts.heartbeat_interval = ms(case_.coupling().heartbeat_interval());
+    channel_ = std::make_unique<protocol::CouplerChannel>(endpoint_, copts);
+    if (!options_.quiet) std::cerr << "coupler: listening on " << endpoint_ << "\n";
+    join();
+    collect_states();
+    while (time_ < case_.end_time() * (1 - 1e-12)) run_window();
+    stop_all("end time reached");
+    history_.flush();
+    write_progress(true);
+    write_summary(true, "end time reached");
+    return 0;
+  } catch (const RunAborted& a) {
+    history_.flush();
+    write_summary(false, a.reason);
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "coupler: error: " << e.what() << "\n";
+    try {
+      history_.flush();
+      write_summary(false, e.what());
+    } catch (...) {
+    }
+    return 1;
+  }
+}
+
+}  // namespace awj::coupler

@@ -1,0 +1,80 @@
+#pragma once
+// The coupler process: waits for the participants the case needs, hands each
+// its part of the case, then runs the window loop (collect states, size the
+// window, compute contact, send forces) until the end time, and records the
+// per-window history. Any participant error or loss ends the run for all.
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coupler/contact/penalty_contact.hpp"
+#include "coupler/coupling/window_policy.hpp"
+#include "coupler/server/interface_from_wire.hpp"
+#include "protocol/case.pb.h"
+#include "protocol/coupler_channel.hpp"
+#include "protocol/output/history_table.hpp"
+
+namespace awj::coupler {
+
+struct ServerOptions {
+  std::string endpoint;  // overrides the case's coupling.endpoint when not empty
+  std::string out_dir = ".";
+  bool quiet = false;
+};
+
+class CouplingServer {
+ public:
+  CouplingServer(cases::Case c, ServerOptions options);
+  /// Runs to the end; returns the exit code (0 done, 1 failure).
+  int run();
+
+ private:
+  struct Peer {
+    std::string id;
+    wire::Role role;
+    std::string name;
+    bool has_state = false;
+    wire::State state;
+    std::string summary_json;
+  };
+
+  void join();
+  void collect_states();
+  bool all_stated() const;
+  void run_window();
+  void stop_all(const std::string& reason);
+  [[noreturn]] void abort_run(const std::string& reason);
+  void handle_stray(const protocol::Incoming& in);
+  Peer* find(const std::string& id);
+  Peer* find(wire::Role role);
+  void write_progress(bool force);
+  void write_summary(bool ok, const std::string& why) const;
+  std::string describe(const Peer& p) const;
+
+  cases::Case case_;
+  ServerOptions options_;
+  std::string endpoint_;
+  std::chrono::milliseconds join_timeout_, silence_timeout_;
+  WindowPolicy policy_;
+  ContactParameters contact_params_;
+  std::unique_ptr<protocol::CouplerChannel> channel_;
+  std::vector<Peer> peers_;
+
+  ParticleInterface particles_;
+  SurfaceInterface surface_;
+  SurfaceFromWire surface_from_wire_;
+  PenaltyContact contact_;
+  protocol::output::HistoryTable history_;
+
+  double time_ = 0;
+  unsigned long long windows_ = 0;
+  double next_flush_ = 0;
+  double impulse_[3] = {0, 0, 0};  // time integral of the force on the surface
+  double contact_work_ = 0;
+  double peak_normal_force_ = 0;
+  double contact_seconds_ = 0;
+  std::chrono::steady_clock::time_point started_, last_progress_;
+};
+
+}  // namespace awj::coupler

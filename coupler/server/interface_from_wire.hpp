@@ -1,0 +1,40 @@
+#pragma once
+// Conversion at the coupler's boundary: wire states -> the contact library's
+// structure-of-arrays input, and contact forces -> wire Advance messages.
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "coupler/contact/contact_result.hpp"
+#include "coupler/contact/interface_data.hpp"
+#include "protocol/coupling.pb.h"
+
+namespace awj::coupler {
+
+/// A participant sent a message that breaks protocol v1 (sizes, ids).
+class ProtocolViolation : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void particles_from_wire(const wire::ParticleState& s, ParticleInterface& out);
+
+/// Keeps the surface's faces, in local node indices, from one revision to the next.
+class SurfaceFromWire {
+ public:
+  void update(const wire::SurfaceState& s, SurfaceInterface& out);
+  bool has_faces() const { return have_revision_; }
+
+ private:
+  bool have_revision_ = false;
+  unsigned long long revision_ = 0;
+  std::vector<long long> face_node_ids_;
+  std::vector<long long> node_ids_;  // the node ids the local indices were built for
+  std::unordered_map<long long, int> local_;
+};
+
+/// Writes 3 forces per entry into an Advance message.
+void forces_to_wire(const std::vector<double>& fx, const std::vector<double>& fy, const std::vector<double>& fz,
+                    wire::Advance& out);
+
+}  // namespace awj::coupler

@@ -1,0 +1,83 @@
+#include "protocol/case_file.hpp"
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/io/tokenizer.h>
+#include <google/protobuf/text_format.h>
+
+#include "protocol/case_checks.hpp"
+
+namespace awj::protocol {
+namespace {
+
+namespace gp = google::protobuf;
+
+/// Lists the field names a message type allows, for "unknown field" errors.
+std::string allowed_fields(const std::string& type_name) {
+  const gp::Descriptor* d = gp::DescriptorPool::generated_pool()->FindMessageTypeByName(type_name);
+  if (d == nullptr) return "";
+  std::string out;
+  for (int i = 0; i < d->field_count(); ++i) out += (i ? ", " : "") + d->field(i)->name();
+  return out;
+}
+
+/// Turns the parser's words into our one-line message with file:line.
+class CaseErrorCollector : public gp::io::ErrorCollector {
+ public:
+  explicit CaseErrorCollector(std::string file) : file_(std::move(file)) {}
+
+  void AddError(int line, int column, const std::string& message) override {
+    if (!first_.empty()) return;  // the first error is the one to fix
+    std::string problem = message;
+    std::smatch m;
+    static const std::regex unknown(R"(Message type \"([\w.]+)\" has no field named \"(\w+)\")");
+    if (std::regex_search(message, m, unknown)) {
+      problem = "unknown field '" + m[2].str() + "' in " + m[1].str() +
+                ". Allowed fields there: " + allowed_fields(m[1].str()) +
+                ". Check the spelling against protocol/case.proto";
+    } else if (message.find("Expected") != std::string::npos) {
+      problem = "wrong type or syntax: " + message +
+                ". Numbers are plain decimals (1e-3), strings are quoted, messages use { }";
+    }
+    first_ = file_ + ":" + std::to_string(line + 1) + ":" + std::to_string(column + 1) + ": " + problem;
+  }
+  void AddWarning(int, int, const std::string&) override {}
+
+  const std::string& first() const { return first_; }
+
+ private:
+  std::string file_;
+  std::string first_;
+};
+
+}  // namespace
+
+cases::Case parse_case(const std::string& text, const std::string& name) {
+  cases::Case c;
+  gp::TextFormat::ParseInfoTree tree;
+  CaseErrorCollector errors(name);
+  gp::TextFormat::Parser parser;
+  parser.RecordErrorsTo(&errors);
+  parser.WriteLocationsTo(&tree);
+  parser.AllowPartialMessage(true);
+  if (!parser.ParseFromString(text, &c)) {
+    throw CaseError(errors.first().empty() ? name + ": the case could not be parsed" : errors.first());
+  }
+  check_and_complete(c, tree, name);
+  return c;
+}
+
+cases::Case load_case(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw CaseError(path + ": cannot open the case file. Give the path of a .textproto file, e.g. cases/jet_on_plate.textproto");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_case(text.str(), path);
+}
+
+}  // namespace awj::protocol

@@ -1,0 +1,67 @@
+#include "protocol/coupler_channel.hpp"
+
+namespace awj::protocol {
+
+CouplerChannel::CouplerChannel(const std::string& endpoint, const ChannelOptions& options)
+    : endpoint_(endpoint),
+      ctx_(1),
+      socket_(ctx_, zmq::socket_type::router),
+      monitor_(ctx_, socket_, "coupler") {
+  apply_options(socket_, options);
+  // A send to a peer that is gone fails loudly instead of being dropped.
+  socket_.set(zmq::sockopt::router_mandatory, 1);
+  try {
+    socket_.bind(endpoint);
+  } catch (const zmq::error_t& e) {
+    throw std::runtime_error("cannot bind the coupler to " + endpoint + ": " + e.what() +
+                             ". Is another coupler running there? Choose another port with --bind");
+  }
+}
+
+CouplerChannel::~CouplerChannel() = default;
+
+std::variant<Incoming, Disconnected> CouplerChannel::receive(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    // Disconnects first, so a dead peer is reported even if others keep talking.
+    while (auto ev = monitor_.read()) {
+      if (ev->event == ZMQ_EVENT_DISCONNECTED) {
+        auto it = peer_of_fd_.find(ev->fd);
+        if (it != peer_of_fd_.end()) {
+          std::string peer = it->second;
+          peer_of_fd_.erase(it);
+          return Disconnected{peer};
+        }
+      }
+    }
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {monitor_.socket().handle(), 0, ZMQ_POLLIN, 0}};
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) throw Timeout("no message within " + std::to_string(timeout.count() / 1000.0) + " s");
+    zmq::poll(items, 2, left);
+    if (items[0].revents & ZMQ_POLLIN) {
+      zmq::message_t id, body;
+      (void)socket_.recv(id);
+      if (!id.more()) continue;
+      (void)socket_.recv(body);
+      while (body.more()) (void)socket_.recv(body);  // v1 sends one frame; ignore extras
+      std::string peer = id.to_string();
+      const int fd = body.get(ZMQ_SRCFD);
+      if (fd >= 0) peer_of_fd_[fd] = peer;
+      return Incoming{peer, decode(body)};
+    }
+  }
+}
+
+void CouplerChannel::send(const std::string& peer, const wire::Envelope& e) {
+  zmq::message_t id(peer.data(), peer.size());
+  zmq::message_t body = encode(e);
+  try {
+    if (!socket_.send(id, zmq::send_flags::sndmore) || !socket_.send(body, zmq::send_flags::none)) {
+      throw PeerLost("participant '" + peer + "' cannot take more messages (high-water mark reached)");
+    }
+  } catch (const zmq::error_t& err) {
+    throw PeerLost("participant '" + peer + "' is not connected: " + err.what());
+  }
+}
+
+}  // namespace awj::protocol

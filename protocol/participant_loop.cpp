@@ -1,0 +1,100 @@
+#include "protocol/participant_loop.hpp"
+
+#include <iostream>
+
+#include "protocol/participant_channel.hpp"
+
+namespace awj::protocol {
+namespace {
+
+wire::Envelope error_envelope(const std::string& origin, const std::string& reason) {
+  wire::Envelope e;
+  e.mutable_error()->set_origin(origin);
+  e.mutable_error()->set_reason(reason);
+  return e;
+}
+
+}  // namespace
+
+int run_participant(Participant& p, const ParticipantOptions& options) {
+  const std::string me = p.name();
+  ChannelOptions copts;
+  copts.heartbeat_interval = options.heartbeat_interval;
+  ParticipantChannel channel(options.endpoint, me, copts);
+  auto fail = [&](const std::string& why, bool tell_coupler) {
+    std::cerr << me << ": error: " << why << "\n";
+    if (tell_coupler) {
+      try {
+        channel.send(error_envelope(me, why), std::chrono::milliseconds(2000));
+      } catch (...) {
+      }
+    }
+    try {
+      p.finish(false, why);
+    } catch (const std::exception& e) {
+      std::cerr << me << ": error while writing final output: " << e.what() << "\n";
+    }
+    return 1;
+  };
+
+  wire::Welcome welcome;
+  try {
+    wire::Envelope hello;
+    hello.mutable_hello()->set_protocol_version(kProtocolVersion);
+    hello.mutable_hello()->set_role(p.role());
+    hello.mutable_hello()->set_name(me);
+    for (const auto& c : p.capabilities()) hello.mutable_hello()->add_capabilities(c);
+    channel.send(hello, options.join_timeout);
+    wire::Envelope answer = channel.receive(options.join_timeout);
+    if (answer.has_error()) return fail("the coupler refused us: " + answer.error().reason(), false);
+    if (!answer.has_welcome()) return fail("expected Welcome from the coupler, got another message", true);
+    welcome = answer.welcome();
+  } catch (const Timeout& t) {
+    std::cerr << me << ": error: " << t.what() << " (waited for the coupler at " << options.endpoint
+              << "; start it first, or check --connect)\n";
+    return 1;
+  } catch (const PeerLost& l) {
+    std::cerr << me << ": error: " << l.what() << "\n";
+    return 1;
+  }
+
+  try {
+    p.configure(welcome);
+  } catch (const std::exception& e) {
+    return fail(std::string("cannot set up the model: ") + e.what(), true);
+  }
+
+  wire::Box region = welcome.region();
+  try {
+    while (true) {
+      wire::Envelope out;
+      p.write_state(*out.mutable_state(), region);
+      channel.send(out, options.silence_timeout);
+      wire::Envelope in = channel.receive(options.silence_timeout);
+      if (in.has_advance()) {
+        p.read_forces(in.advance());
+        region = in.advance().region();
+        p.advance_to(in.advance().window_end());
+      } else if (in.has_stop()) {
+        wire::Envelope bye;
+        bye.mutable_goodbye()->set_summary_json(p.finish(true, in.stop().reason()));
+        channel.send(bye, std::chrono::milliseconds(5000));
+        return 0;
+      } else if (in.has_error()) {
+        const std::string why = "the run was stopped: " + in.error().reason() + " (reported by " +
+                                in.error().origin() + ")";
+        return fail(why, false);
+      } else {
+        return fail("unexpected message from the coupler during the window loop", true);
+      }
+    }
+  } catch (const PeerLost& l) {
+    return fail(l.what(), false);
+  } catch (const Timeout& t) {
+    return fail(std::string(t.what()) + "; the coupler went silent", false);
+  } catch (const std::exception& e) {
+    return fail(e.what(), true);
+  }
+}
+
+}  // namespace awj::protocol

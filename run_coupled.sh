@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# Runs a case: the coupler and the solvers it needs, on this machine.
+#   ./run_coupled.sh [CASE] [--out DIR] [--bind ENDPOINT]
+# CASE is a file (cases/jet_on_plate.textproto) or a name in cases/ (jet_on_plate);
+# default jet_on_plate. Output goes to DIR (default out/<case name>).
+# --bind overrides the case's coupling.endpoint, e.g. tcp://0.0.0.0:5555 so that
+# a solver started by hand elsewhere (sph_solver --connect tcp://HOST:5555) can join;
+# --only coupler,fem_solver starts only those here and waits for the others.
+# Exit code: 0 done, 2 case refused, 1 any other failure.
+set -uo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+
+case_arg="jet_on_plate" out="" endpoint="" only=""
+while (($#)); do
+  case "$1" in
+    --out) out=${2:?--out needs a directory}; shift 2 ;;
+    --bind) endpoint=${2:?--bind needs an endpoint}; shift 2 ;;
+    --only) only=${2:?--only needs a list}; shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -*) echo "run_coupled.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+    *) case_arg=$1; shift ;;
+  esac
+done
+
+case_file=$case_arg
+for c in "$case_arg" "$case_arg.textproto" "$root/cases/$case_arg" "$root/cases/$case_arg.textproto"; do
+  if [[ -f $c ]]; then case_file=$c; break; fi
+done
+if [[ ! -f $case_file ]]; then
+  echo "run_coupled.sh: no case '$case_arg': give a file, or a name from cases/ ($(cd "$root/cases" && ls *.textproto | sed 's/.textproto//' | tr '\n' ' '))" >&2
+  exit 2
+fi
+name=$(basename "$case_file" .textproto)
+out=${out:-out/$name}
+mkdir -p "$out"
+
+# Build if needed (AWJ_BIN_DIR points at ready binaries, e.g. from the tests).
+bin=${AWJ_BIN_DIR:-}
+if [[ -z $bin ]]; then
+  "$root/scripts/setup.sh" || exit 1
+  bin=$root/build/bin
+fi
+
+kind=$("$bin/coupler" --case "$case_file" --check) || exit 2
+if [[ -z $endpoint ]]; then
+  endpoint=$(sed -n 's/^[[:space:]]*endpoint:[[:space:]]*"\(.*\)".*/\1/p' "$case_file" | head -n 1)
+  endpoint=${endpoint:-tcp://127.0.0.1:5555}
+fi
+connect=${endpoint/\/\/0.0.0.0:/\/\/127.0.0.1:}
+connect=${connect/\/\/\*:/\/\/127.0.0.1:}
+
+# Two solvers share the cores.
+if [[ -z ${OMP_NUM_THREADS:-} ]]; then
+  cores=$(nproc 2>/dev/null || echo 2)
+  [[ $kind == coupled ]] && cores=$((cores / 2))
+  export OMP_NUM_THREADS=$((cores > 0 ? cores : 1))
+fi
+
+names=() pids=()
+start() {  # start NAME ARGS...
+  local n=$1; shift
+  if [[ -n $only && ",$only," != *",$n,"* ]]; then return; fi
+  "$bin/$n" "$@" >"$out/$n.log" 2>&1 &
+  names+=("$n"); pids+=($!)
+}
+stop_all() {
+  local p
+  for p in "${pids[@]}"; do kill -TERM "$p" 2>/dev/null; done
+  for _ in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; do
+    local alive=0
+    for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive=1; done
+    ((alive)) || break
+    sleep 0.1
+  done
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  wait 2>/dev/null
+}
+trap 'echo; echo "run_coupled.sh: interrupted, stopping all" >&2; stop_all; exit 130' INT TERM
+
+rm -f "$out/progress.txt"
+start coupler --case "$case_file" --bind "$endpoint" --out "$out" --quiet
+[[ $kind != fem ]] && start sph_solver --connect "$connect" --out "$out"
+[[ $kind != sph ]] && start fem_solver --connect "$connect" --out "$out"
+for i in "${!names[@]}"; do echo "${names[$i]} ${pids[$i]}"; done >"$out/processes.txt"
+echo "run_coupled.sh: case $case_file ($kind) on $endpoint, output in $out" >&2
+
+tty=0; [[ -t 2 ]] && tty=1
+last_print=0 failed="" rc_failed=0
+declare -A done_rc=()
+while ((${#done_rc[@]} < ${#pids[@]})); do
+  for i in "${!pids[@]}"; do
+    [[ -n ${done_rc[$i]:-} ]] && continue
+    if ! kill -0 "${pids[$i]}" 2>/dev/null; then
+      wait "${pids[$i]}"; rc=$?
+      done_rc[$i]=$rc
+      if ((rc != 0)) && [[ -z $failed ]]; then failed=${names[$i]}; rc_failed=$rc; fi
+    fi
+  done
+  [[ -n $failed ]] && break
+  if [[ -f $out/progress.txt ]]; then
+    now=$SECONDS
+    if ((tty)); then
+      printf '\r%s' "$(tr -d '\n' <"$out/progress.txt")" >&2
+    elif ((now - last_print >= 5)); then
+      cat "$out/progress.txt" >&2; last_print=$now
+    fi
+  fi
+  sleep 0.2
+done
+((tty)) && echo >&2
+
+if [[ -n $failed ]]; then
+  stop_all
+  why=$(grep -m1 -E "error" "$out/$failed.log" || tail -n 1 "$out/$failed.log")
+  echo "run_coupled.sh: $failed failed (exit $rc_failed): $why" >&2
+  echo "run_coupled.sh: logs in $out/*.log" >&2
+  exit 1
+fi
+[[ -f $out/progress.txt ]] && cat "$out/progress.txt" >&2
+for n in coupler sph_solver fem_solver; do
+  [[ -f $out/${n}_summary.json ]] && echo "run_coupled.sh: summary in $out/${n}_summary.json" >&2
+done
+exit 0

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the project needs (when run as root; otherwise
+# prints the one apt-get line to run) and builds it in build/ (Release).
+#   scripts/setup.sh            install if needed, then configure and build
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+packages=(build-essential cmake pkg-config libeigen3-dev libzmq3-dev cppzmq-dev libhdf5-dev hdf5-tools
+          protobuf-compiler libprotobuf-dev libgtest-dev libomp-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  if [[ $(id -u) -eq 0 ]]; then
+    echo "setup: installing ${missing[*]}" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq "${missing[@]}" >/dev/null
+  else
+    echo "setup: missing Debian packages. Run, as root:" >&2
+    echo "  apt-get update && apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >"$root/build.log" 2>&1 ||
+  { cat "$root/build.log" >&2; exit 1; }
+cmake --build "$root/build" -j"$jobs" >>"$root/build.log" 2>&1 ||
+  { grep -E "error|Error" "$root/build.log" | head -n 40 >&2; echo "setup: build failed, see build.log" >&2; exit 1; }

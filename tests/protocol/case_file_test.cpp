@@ -1,0 +1,136 @@
+// Bad input is refused before anything runs, with one message that names
+// file:line, the field, the value and what is allowed (docs/cases.md).
+#include <gtest/gtest.h>
+
+#include "protocol/case_file.hpp"
+
+namespace awj::protocol {
+namespace {
+
+// A small valid coupled case; tests break one thing at a time.
+const char* kValid = R"(
+title: "t"
+end_time: 1e-6
+sph {
+  jet { tip { x: 0 y: 0 z: 1e-3 } direction { x: 0 y: 0 z: -1 }
+        diameter: 1e-3 length: 2e-3 speed: 300 spacing: 1e-4 }
+}
+fem {
+  mesh { x { min: -1e-3 max: 1e-3 cells: 4 }
+         y { min: -1e-3 max: 1e-3 cells: 4 }
+         z { min: -1e-3 max: 0 cells: 2 } }
+}
+)";
+
+std::string refusal(const std::string& text) {
+  try {
+    parse_case(text, "cases/bad.textproto");
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(CaseFile, ValidCaseIsCompletedWithDocumentedDefaults) {
+  const cases::Case c = parse_case(kValid, "valid");
+  EXPECT_DOUBLE_EQ(c.output_interval(), 1e-6 / 20);
+  EXPECT_DOUBLE_EQ(c.sph().water().eos().c0(), 1480.0);  // Wang et al. 2010, Table 2
+  EXPECT_DOUBLE_EQ(c.fem().material().young(), 210e9);   // Wang et al. 2010, Table 3
+  EXPECT_DOUBLE_EQ(c.coupling().contact().penalty_scale(), 0.1);
+  EXPECT_EQ(c.coupling().endpoint(), "tcp://127.0.0.1:5555");
+  EXPECT_TRUE(is_coupled(c));
+}
+
+TEST(CaseFile, UnknownFieldNamesFileLineAndAllowedFields) {
+  const std::string m = refusal(replace(kValid, "end_time: 1e-6", "end_time: 1e-6\nend_tme: 2"));
+  EXPECT_NE(m.find("cases/bad.textproto:4:"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown field 'end_tme'"), std::string::npos) << m;
+  EXPECT_NE(m.find("Allowed fields there: title, end_time"), std::string::npos) << m;
+}
+
+TEST(CaseFile, WrongTypeNamesFileLineAndWhatWasExpected) {
+  const std::string m = refusal(replace(kValid, "speed: 300", "speed: \"fast\""));
+  EXPECT_NE(m.find("cases/bad.textproto:6:44:"), std::string::npos) << m;
+  EXPECT_NE(m.find("wrong type"), std::string::npos) << m;
+  EXPECT_NE(m.find("double"), std::string::npos) << m;
+}
+
+TEST(CaseFile, MissingEndTimeIsRefusedWithWhatToAdd) {
+  const std::string m = refusal(replace(kValid, "end_time: 1e-6", ""));
+  EXPECT_NE(m.find("cases/bad.textproto:1: end_time: missing"), std::string::npos) << m;
+  EXPECT_NE(m.find("must be > 0 (s)"), std::string::npos) << m;
+}
+
+TEST(CaseFile, MissingJetDiameterNamesTheJetAndItsLine) {
+  const std::string m = refusal(replace(kValid, "diameter: 1e-3 ", ""));
+  EXPECT_NE(m.find("cases/bad.textproto:5: sph.jet[0].diameter: missing"), std::string::npos) << m;
+}
+
+TEST(CaseFile, ZeroEndTimeIsOutOfRange) {
+  const std::string m = refusal(replace(kValid, "end_time: 1e-6", "end_time: 0"));
+  EXPECT_NE(m.find("cases/bad.textproto:3: end_time = 0: out of range: it must be > 0 (s)"), std::string::npos) << m;
+}
+
+TEST(CaseFile, NegativeWaterDensityIsOutOfRange) {
+  const std::string m = refusal(replace(kValid, "sph {", "sph {\n  water { eos { rho0: -1000 } }"));
+  EXPECT_NE(m.find("cases/bad.textproto:5: sph.water.eos.rho0 = -1000: out of range: it must be > 0 (kg/m^3)"),
+            std::string::npos)
+      << m;
+}
+
+TEST(CaseFile, NegativeSteelDensityIsOutOfRange) {
+  const std::string m = refusal(replace(kValid, "fem {", "fem {\n  material { density: -7860 }"));
+  EXPECT_NE(m.find("fem.material.density = -7860: out of range: it must be > 0 (kg/m^3)"), std::string::npos) << m;
+  EXPECT_NE(m.find("cases/bad.textproto:9:"), std::string::npos) << m;
+}
+
+TEST(CaseFile, PoissonRatioAtOneHalfIsRefused) {
+  const std::string m = refusal(replace(kValid, "fem {", "fem {\n  material { poisson: 0.5 }"));
+  EXPECT_NE(m.find("fem.material.poisson = 0.5: out of range: it must be in (-1, 0.5)"), std::string::npos) << m;
+}
+
+TEST(CaseFile, SpacingLargerThanDiameterIsRefused) {
+  const std::string m = refusal(replace(kValid, "spacing: 1e-4", "spacing: 2e-3"));
+  EXPECT_NE(m.find("sph.jet[0].spacing = 0.002: out of range"), std::string::npos) << m;
+}
+
+TEST(CaseFile, ZeroDirectionIsRefused) {
+  const std::string m = refusal(replace(kValid, "direction { x: 0 y: 0 z: -1 }", "direction { x: 0 y: 0 z: 0 }"));
+  EXPECT_NE(m.find("sph.jet[0].direction = (0, 0, 0): must not be the zero vector"), std::string::npos) << m;
+}
+
+TEST(CaseFile, MeshMaxBelowMinIsRefused) {
+  const std::string m = refusal(replace(kValid, "z { min: -1e-3 max: 0 cells: 2 }", "z { min: 0 max: -1e-3 cells: 2 }"));
+  EXPECT_NE(m.find("fem.mesh.z.max = -0.001: out of range: it must be > 0 (m; greater than min)"), std::string::npos)
+      << m;
+}
+
+TEST(CaseFile, BadEndpointIsRefused) {
+  const std::string m = refusal(std::string(kValid) + "coupling { endpoint: \"localhost:5555\" }\n");
+  EXPECT_NE(m.find("coupling.endpoint = \"localhost:5555\": must be a ZeroMQ tcp:// or ipc:// endpoint"),
+            std::string::npos)
+      << m;
+}
+
+TEST(CaseFile, CaseWithNeitherPartIsRefused) {
+  const std::string m = refusal("end_time: 1\n");
+  EXPECT_NE(m.find("a case needs an 'sph { ... }' part, an 'fem { ... }' part, or both"), std::string::npos) << m;
+}
+
+TEST(CaseFile, MissingFileSaysWhatToGive) {
+  try {
+    load_case("no/such.textproto");
+    FAIL();
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("no/such.textproto: cannot open the case file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace awj::protocol
