@@ -1,1 +1,17 @@
-# filled in by the component
+# SPH physics library: weakly compressible SPH water jet (no I/O, no coupling).
+add_library(sph_physics STATIC
+  config.cpp
+  eos.cpp
+  neighbour_grid.cpp
+  fluid_dynamics.cpp
+  time_step.cpp
+  jet_generator.cpp
+  solver.cpp
+)
+target_include_directories(sph_physics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sph_physics PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# The coupling adapter (someone else's part) plugs in here when present.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapter/CMakeLists.txt)
+  add_subdirectory(adapter)
+endif()

@@ -1,0 +1,160 @@
+#include "sph_solver/adapter/sph_participant.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "protocol/output/run_summary.hpp"
+#include "sph_solver/adapter/config_from_case.hpp"
+
+namespace awj::sph {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool in_box(const wire::Box& b, double x, double y, double z) {
+  if (b.unbounded()) return true;
+  return x >= b.lo_x() && x <= b.hi_x() && y >= b.lo_y() && y <= b.hi_y() && z >= b.lo_z() && z <= b.hi_z();
+}
+
+}  // namespace
+
+SphParticipant::SphParticipant(std::string name, std::string out_dir)
+    : name_(std::move(name)), out_dir_(std::move(out_dir)) {}
+
+void SphParticipant::configure(const wire::Welcome& w) {
+  if (!w.has_particles_case()) throw std::runtime_error("the coupler sent no particles (sph) part of the case");
+  case_title_ = w.case_title();
+  output_interval_ = w.output_interval();
+  next_output_ = output_interval_;
+  const Config config = config_from_case(w.particles_case());
+  solver_ = std::make_unique<Solver>(config);
+  series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir_, "sph", protocol::output::Topology::Points);
+  momentum0_ = solver_->momentum();
+  kinetic0_ = solver_->kinetic_energy();
+  const Particles& p = solver_->particles();
+  double mass = 0;
+  for (double m : p.mass) mass += m;
+  std::fprintf(stderr, "%s: %zu particles, %.6g kg, initial stable step %.4g s\n", name_.c_str(), p.size(), mass,
+               solver_->stable_dt());
+  for (std::size_t j = 0; j < config.jets.size(); ++j) {
+    const JetColumn& jet = config.jets[j];
+    const double area = M_PI * jet.diameter * jet.diameter / 4;
+    const double rho = config.material.eos.rho0;
+    // A full-density column carries rho A v; docs/cases.md says how that compares with a real AWJ.
+    std::fprintf(stderr, "%s: jet %zu: mass flow rho A v = %.6g kg/s, momentum flux rho A v^2 = %.6g N\n", name_.c_str(),
+                 j, rho * area * jet.speed, rho * area * jet.speed * jet.speed);
+  }
+  write_snapshot();
+}
+
+void SphParticipant::write_state(wire::State& s, const wire::Box& region) {
+  const Particles& p = solver_->particles();
+  s.set_time(solver_->time());
+  s.set_stable_dt(solver_->stable_dt());
+  s.set_substeps(last_substeps_);
+  s.set_compute_seconds(last_compute_s_);
+  wire::ParticleState& ps = *s.mutable_particles();
+  sent_.clear();
+  double vmax2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    vmax2 = std::max(vmax2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+    if (in_box(region, p.x[i], p.y[i], p.z[i])) sent_.push_back(static_cast<int>(i));
+  }
+  ps.set_max_speed(std::sqrt(vmax2));
+  const int n = static_cast<int>(sent_.size());
+  ps.mutable_id()->Reserve(n);
+  ps.mutable_position()->Reserve(3 * n);
+  ps.mutable_velocity()->Reserve(3 * n);
+  for (int i : sent_) {
+    ps.add_id(p.id[i]);
+    ps.add_position(p.x[i]); ps.add_position(p.y[i]); ps.add_position(p.z[i]);
+    ps.add_velocity(p.vx[i]); ps.add_velocity(p.vy[i]); ps.add_velocity(p.vz[i]);
+    ps.add_mass(p.mass[i]);
+    ps.add_radius(p.radius[i]);
+  }
+}
+
+void SphParticipant::read_forces(const wire::Advance& a) {
+  if (a.force_size() != 3 * static_cast<int>(sent_.size())) {
+    throw std::runtime_error("the coupler sent " + std::to_string(a.force_size()) + " force values for " +
+                             std::to_string(sent_.size()) + " particles; expected 3 per particle");
+  }
+  solver_->clear_external_forces();
+  Particles& p = solver_->particles_mutable();
+  for (std::size_t k = 0; k < sent_.size(); ++k) {
+    const int i = sent_[k];
+    p.fx_ext[i] = a.force(3 * k);
+    p.fy_ext[i] = a.force(3 * k + 1);
+    p.fz_ext[i] = a.force(3 * k + 2);
+  }
+}
+
+int SphParticipant::advance_to(double t_end) {
+  const auto t0 = Clock::now();
+  last_substeps_ = solver_->advance_to(t_end);
+  last_compute_s_ = std::chrono::duration<double>(Clock::now() - t0).count();
+  compute_s_ += last_compute_s_;
+  const double pmax = solver_->max_pressure();
+  if (pmax > peak_pressure_) {
+    peak_pressure_ = pmax;
+    peak_pressure_time_ = solver_->time();
+  }
+  // Snapshot at the first window end at or after each output time.
+  if (solver_->time() >= next_output_ * (1 - 1e-12)) {
+    write_snapshot();
+    while (next_output_ <= solver_->time() * (1 + 1e-12)) next_output_ += output_interval_;
+  }
+  return last_substeps_;
+}
+
+void SphParticipant::write_snapshot() {
+  const Particles& p = solver_->particles();
+  if (solver_->time() == last_snapshot_time_) return;
+  last_snapshot_time_ = solver_->time();
+  const std::size_t n = p.size();
+  scratch_.resize(3 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    scratch_[3 * i] = p.vx[i];
+    scratch_[3 * i + 1] = p.vy[i];
+    scratch_[3 * i + 2] = p.vz[i];
+  }
+  using F = protocol::output::Field;
+  series_->write(solver_->time(), p.x.data(), p.y.data(), p.z.data(), n, nullptr, 0,
+                 {F{"velocity", scratch_.data(), n, 3, F::Node}, F{"density", p.rho.data(), n, 1, F::Node},
+                  F{"pressure", p.p.data(), n, 1, F::Node}, F{"internal_energy", p.e.data(), n, 1, F::Node},
+                  F{"mass", p.mass.data(), n, 1, F::Node}, F{"smoothing_length", p.h.data(), n, 1, F::Node}});
+}
+
+std::string SphParticipant::finish(bool ok, const std::string& why) {
+  protocol::output::RunSummary s;
+  s.set("program", "sph_solver");
+  s.set("name", name_);
+  s.set("case", case_title_);
+  s.set("ok", ok);
+  s.set("reason", why);
+  if (solver_) {
+    write_snapshot();
+    const Eigen::Vector3d m = solver_->momentum();
+    s.set("particles", static_cast<long long>(solver_->particles().size()));
+    s.set("steps", solver_->steps());
+    s.set("time_reached", solver_->time());
+    s.set("compute_seconds", compute_s_);
+    s.set("snapshots", static_cast<long long>(series_->count()));
+    auto& r = s.object("results");
+    r.set("momentum_initial", std::vector<double>{momentum0_.x(), momentum0_.y(), momentum0_.z()});
+    r.set("momentum_final", std::vector<double>{m.x(), m.y(), m.z()});
+    r.set("kinetic_energy_initial", kinetic0_);
+    r.set("kinetic_energy_final", solver_->kinetic_energy());
+    r.set("internal_energy_final", solver_->internal_energy());
+    r.set("peak_pressure", peak_pressure_);
+    r.set("peak_pressure_time", peak_pressure_time_);
+  }
+  s.write(out_dir_ + "/" + name_ + "_summary.json");
+  std::cout << s.to_string() << "\n";
+  return s.to_string();
+}
+
+}  // namespace awj::sph

@@ -1,0 +1,42 @@
+#pragma once
+// Particle state as a structure of arrays: one contiguous vector per field.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace awj::sph {
+
+/// SPH particle state. All vectors always have size() entries.
+/// a* is the internal (SPH) acceleration only; gravity and the coupling
+/// force f*_ext [N] are added when the velocity is kicked.
+struct Particles {
+  std::vector<std::int64_t> id;
+  std::vector<double> x, y, z;           ///< position [m]
+  std::vector<double> vx, vy, vz;        ///< velocity [m/s]
+  std::vector<double> ax, ay, az;        ///< internal SPH acceleration [m/s^2]
+  std::vector<double> fx_ext, fy_ext, fz_ext;  ///< external force set by the coupling [N]
+  std::vector<double> rho, drho_dt;      ///< density [kg/m^3] and its rate
+  std::vector<double> e, de_dt;          ///< specific internal energy [J/kg] and its rate
+  std::vector<double> p, c;              ///< pressure [Pa], sound speed [m/s]
+  std::vector<double> mass;              ///< [kg]
+  std::vector<double> h;                 ///< smoothing length [m]
+  std::vector<double> radius;            ///< contact radius (spacing/2) [m]
+
+  std::size_t size() const { return id.size(); }
+
+  /// Resizes every field; new entries are zero.
+  void resize(std::size_t n) {
+    id.resize(n, 0);
+    for (std::vector<double>* field : double_fields()) field->resize(n, 0.0);
+  }
+
+ private:
+  std::array<std::vector<double>*, 21> double_fields() {
+    return {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &fx_ext, &fy_ext, &fz_ext,
+            &rho, &drho_dt, &e, &de_dt, &p, &c, &mass, &h, &radius};
+  }
+};
+
+}  // namespace awj::sph

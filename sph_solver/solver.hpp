@@ -1,0 +1,77 @@
+#pragma once
+// Weakly compressible SPH solver for water jets.
+
+#include <Eigen/Core>
+
+#include "sph_solver/config.hpp"
+#include "sph_solver/eos.hpp"
+#include "sph_solver/fluid_dynamics.hpp"
+#include "sph_solver/neighbour_grid.hpp"
+#include "sph_solver/particles.hpp"
+
+namespace awj::sph {
+
+/// 3-D weakly compressible SPH (rates: FluidDynamics, EOS: MieGruneisenEos)
+/// integrated with kick-drift-kick velocity Verlet at variable dt
+/// (Verlet 1967, Phys. Rev. 159:98; Monaghan 2005, Rep. Prog. Phys. 68:1703):
+///   v^{n+1/2} = v^n + dt/2 a^n,   rho, e likewise with their rates,
+///   x^{n+1}   = x^n + dt v^{n+1/2},
+///   rates at (x^{n+1}, v^{n+1/2}, rho^{n+1/2}, e^{n+1/2}),
+///   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1},   rho, e likewise,
+/// with a = a_internal + g + f_ext/m. The internal part is stored apart from
+/// f_ext, so a force the coupling writes between steps is used by the very
+/// next half kick, and a constant f_ext adds exactly f_ext * dt of momentum.
+/// The rates at n+1 use v^{n+1/2}, so the velocity-dependent terms (viscosity,
+/// continuity, energy) are first order in dt: total energy drifts by O(dt),
+/// while momentum is conserved to round-off.
+class Solver {
+ public:
+  /// Validates the configuration (std::invalid_argument), generates the jet
+  /// particles and computes the initial rates.
+  explicit Solver(const Config& config);
+
+  double time() const { return time_; }
+  long long steps() const { return steps_; }
+
+  /// Stable dt (time_step.hpp) from the current state and external forces.
+  double stable_dt() const;
+
+  /// One integration step; dt must be finite and > 0 (std::invalid_argument).
+  void step(double dt);
+
+  /// Steps of stable_dt() until t_end, the last one shortened so that
+  /// time() == t_end exactly; external forces are held constant. Returns the
+  /// number of steps (0 if t_end == time()). t_end < time() is rejected.
+  int advance_to(double t_end);
+
+  const Particles& particles() const { return particles_; }
+  /// For the coupling (fx_ext...). If it changes x, v, rho or e, it must call
+  /// recompute_rates() before the next step.
+  Particles& particles_mutable() { return particles_; }
+  void clear_external_forces();
+
+  /// Re-evaluates p, c and the rates from the current state.
+  void recompute_rates();
+
+  Eigen::Vector3d momentum() const;  ///< sum m v
+  double kinetic_energy() const;     ///< sum m v^2 / 2
+  double internal_energy() const;    ///< sum m e
+  double max_pressure() const;       ///< 0 when there are no particles
+
+  const Config& config() const { return config_; }
+  const MieGruneisenEos& eos() const { return eos_; }
+
+ private:
+  void half_kick(double half_dt);
+  void drift(double dt);
+
+  Config config_;
+  MieGruneisenEos eos_;
+  FluidDynamics dynamics_;
+  NeighbourGrid grid_;
+  Particles particles_;
+  double time_ = 0.0;
+  long long steps_ = 0;
+};
+
+}  // namespace awj::sph

@@ -1,0 +1,11 @@
+# Unit tests of the SPH physics library.
+add_executable(sph_tests
+  eos_test.cpp
+  kernel_test.cpp
+  neighbour_grid_test.cpp
+  jet_generator_test.cpp
+  conservation_test.cpp
+  static_fluid_test.cpp
+)
+target_link_libraries(sph_tests PRIVATE sph_physics GTest::gtest_main)
+gtest_discover_tests(sph_tests)
