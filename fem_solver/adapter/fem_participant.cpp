@@ -1,0 +1,162 @@
+#include "fem_solver/adapter/fem_participant.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "fem_solver/adapter/config_from_case.hpp"
+#include "protocol/output/run_summary.hpp"
+
+namespace awj::fem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+}  // namespace
+
+FemParticipant::FemParticipant(std::string name, std::string out_dir)
+    : name_(std::move(name)), out_dir_(std::move(out_dir)) {}
+
+void FemParticipant::configure(const wire::Welcome& w) {
+  if (!w.has_surface_case()) throw std::runtime_error("the coupler sent no surface (fem) part of the case");
+  case_title_ = w.case_title();
+  output_interval_ = w.output_interval();
+  next_output_ = output_interval_;
+  const Config config = config_from_case(w.surface_case());
+  solver_ = std::make_unique<Solver>(config);
+  series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir_, "fem", protocol::output::Topology::Hexahedra);
+  momentum0_ = solver_->momentum();
+  peak_wall_force_.assign(config.walls.size(), 0.0);
+  connectivity_.clear();
+  for (const auto& e : solver_->elements()) connectivity_.insert(connectivity_.end(), e.begin(), e.end());
+  std::fprintf(stderr, "%s: %d nodes, %d hexahedra, %zu surface faces, initial stable step %.4g s\n", name_.c_str(),
+               solver_->nodes().size(), solver_->num_elements(), solver_->surface_faces().size(), solver_->stable_dt());
+  write_snapshot();
+}
+
+void FemParticipant::write_state(wire::State& s, const wire::Box& /*region*/) {
+  const Nodes& n = solver_->nodes();
+  s.set_time(solver_->time());
+  s.set_stable_dt(solver_->stable_dt());
+  s.set_substeps(last_substeps_);
+  s.set_compute_seconds(last_compute_s_);
+  wire::SurfaceState& ss = *s.mutable_surface();
+  const std::vector<int>& nodes = solver_->surface_nodes();
+  const int k = static_cast<int>(nodes.size());
+  ss.mutable_node_id()->Reserve(k);
+  ss.mutable_position()->Reserve(3 * k);
+  ss.mutable_velocity()->Reserve(3 * k);
+  ss.mutable_mass()->Reserve(k);
+  double vmax2 = 0;
+  for (int i = 0; i < n.size(); ++i) vmax2 = std::max(vmax2, n.vx[i] * n.vx[i] + n.vy[i] * n.vy[i] + n.vz[i] * n.vz[i]);
+  ss.set_max_speed(std::sqrt(vmax2));
+  for (int i : nodes) {
+    ss.add_node_id(i);
+    ss.add_position(n.x[i]); ss.add_position(n.y[i]); ss.add_position(n.z[i]);
+    ss.add_velocity(n.vx[i]); ss.add_velocity(n.vy[i]); ss.add_velocity(n.vz[i]);
+    ss.add_mass(n.mass[i]);
+  }
+  ss.set_face_revision(static_cast<unsigned long long>(solver_->surface_revision()));
+  if (solver_->surface_revision() != sent_revision_) {
+    for (const auto& f : solver_->surface_faces()) for (int a : f) ss.add_face_node(a);
+    sent_revision_ = solver_->surface_revision();
+  }
+}
+
+void FemParticipant::read_forces(const wire::Advance& a) {
+  const std::vector<int>& nodes = solver_->surface_nodes();
+  if (a.force_size() != 3 * static_cast<int>(nodes.size())) {
+    throw std::runtime_error("the coupler sent " + std::to_string(a.force_size()) + " force values for " +
+                             std::to_string(nodes.size()) + " surface nodes; expected 3 per node");
+  }
+  solver_->clear_external_forces();
+  Nodes& n = solver_->nodes_mutable();
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    n.fx_ext[nodes[k]] = a.force(3 * k);
+    n.fy_ext[nodes[k]] = a.force(3 * k + 1);
+    n.fz_ext[nodes[k]] = a.force(3 * k + 2);
+  }
+}
+
+int FemParticipant::advance_to(double t_end) {
+  const auto t0 = Clock::now();
+  last_substeps_ = solver_->advance_to(t_end);
+  last_compute_s_ = std::chrono::duration<double>(Clock::now() - t0).count();
+  compute_s_ += last_compute_s_;
+  for (std::size_t w = 0; w < peak_wall_force_.size(); ++w) {
+    peak_wall_force_[w] = std::max(peak_wall_force_[w], solver_->wall_force(static_cast<int>(w)).norm());
+  }
+  if (solver_->time() >= next_output_ * (1 - 1e-12)) {
+    write_snapshot();
+    while (next_output_ <= solver_->time() * (1 + 1e-12)) next_output_ += output_interval_;
+  }
+  return last_substeps_;
+}
+
+void FemParticipant::write_snapshot() {
+  if (solver_->time() == last_snapshot_time_) return;
+  last_snapshot_time_ = solver_->time();
+  const Nodes& n = solver_->nodes();
+  const ElementState& e = solver_->element_state();
+  const std::size_t nn = n.size(), ne = solver_->num_elements();
+  displacement_.resize(3 * nn);
+  velocity_.resize(3 * nn);
+  for (std::size_t i = 0; i < nn; ++i) {
+    displacement_[3 * i] = n.x[i] - n.x0[i];
+    displacement_[3 * i + 1] = n.y[i] - n.y0[i];
+    displacement_[3 * i + 2] = n.z[i] - n.z0[i];
+    velocity_[3 * i] = n.vx[i];
+    velocity_[3 * i + 1] = n.vy[i];
+    velocity_[3 * i + 2] = n.vz[i];
+  }
+  stress_.resize(6 * ne);
+  von_mises_.resize(ne);
+  for (std::size_t k = 0; k < ne; ++k) {
+    const double s[6] = {e.sxx[k], e.syy[k], e.szz[k], e.sxy[k], e.syz[k], e.szx[k]};
+    std::copy(s, s + 6, &stress_[6 * k]);
+    // von Mises equivalent stress from the Cauchy stress components.
+    von_mises_[k] = std::sqrt(0.5 * ((s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) +
+                                     (s[2] - s[0]) * (s[2] - s[0])) +
+                              3 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+  }
+  using F = protocol::output::Field;
+  series_->write(solver_->time(), n.x.data(), n.y.data(), n.z.data(), nn, connectivity_.data(), ne,
+                 {F{"displacement", displacement_.data(), nn, 3, F::Node}, F{"velocity", velocity_.data(), nn, 3, F::Node},
+                  F{"stress", stress_.data(), ne, 6, F::Cell}, F{"von_mises", von_mises_.data(), ne, 1, F::Cell}});
+}
+
+std::string FemParticipant::finish(bool ok, const std::string& why) {
+  protocol::output::RunSummary s;
+  s.set("program", "fem_solver");
+  s.set("name", name_);
+  s.set("case", case_title_);
+  s.set("ok", ok);
+  s.set("reason", why);
+  if (solver_) {
+    write_snapshot();
+    const Eigen::Vector3d m = solver_->momentum();
+    s.set("nodes", solver_->nodes().size());
+    s.set("elements", solver_->num_elements());
+    s.set("steps", solver_->steps());
+    s.set("time_reached", solver_->time());
+    s.set("compute_seconds", compute_s_);
+    s.set("snapshots", static_cast<long long>(series_->count()));
+    auto& r = s.object("results");
+    r.set("momentum_initial", std::vector<double>{momentum0_.x(), momentum0_.y(), momentum0_.z()});
+    r.set("momentum_final", std::vector<double>{m.x(), m.y(), m.z()});
+    r.set("kinetic_energy_final", solver_->kinetic_energy());
+    r.set("internal_energy_final", solver_->internal_energy());
+    r.set("hourglass_energy_final", solver_->hourglass_energy());
+    std::vector<double> impulses;
+    for (std::size_t w = 0; w < peak_wall_force_.size(); ++w) impulses.push_back(solver_->wall_impulse_normal(int(w)));
+    r.set("wall_impulse_normal", impulses);
+    r.set("wall_peak_force", peak_wall_force_);
+  }
+  s.write(out_dir_ + "/" + name_ + "_summary.json");
+  std::cout << s.to_string() << "\n";
+  return s.to_string();
+}
+
+}  // namespace awj::fem

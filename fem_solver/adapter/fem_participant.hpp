@@ -1,0 +1,47 @@
+#pragma once
+// fem_solver's coupling adapter: the surface role of protocol v1 over the FEM
+// physics library, plus its output (snapshots, summary). The same object runs
+// a case alone (protocol::run_alone) or coupled (protocol::run_participant).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fem_solver/solver.hpp"
+#include "protocol/output/snapshot_series.hpp"
+#include "protocol/participant_loop.hpp"
+
+namespace awj::fem {
+
+class FemParticipant : public protocol::Participant {
+ public:
+  FemParticipant(std::string name, std::string out_dir);
+
+  wire::Role role() const override { return wire::SURFACE; }
+  std::string name() const override { return name_; }
+  std::vector<std::string> capabilities() const override { return {"subcycling"}; }
+  void configure(const wire::Welcome& welcome) override;
+  void write_state(wire::State& state, const wire::Box& region) override;
+  void read_forces(const wire::Advance& advance) override;
+  int advance_to(double t_end) override;
+  std::string finish(bool ok, const std::string& why) override;
+
+ private:
+  void write_snapshot();
+
+  std::string name_, out_dir_, case_title_;
+  double output_interval_ = 0, next_output_ = 0;
+  std::unique_ptr<Solver> solver_;
+  std::unique_ptr<protocol::output::SnapshotSeries> series_;
+  long long sent_revision_ = -1;  // face revision last sent to the coupler
+  int last_substeps_ = 0;
+  double last_compute_s_ = 0, compute_s_ = 0;
+  double last_snapshot_time_ = -1;
+  std::vector<double> peak_wall_force_;
+  Eigen::Vector3d momentum0_ = Eigen::Vector3d::Zero();
+  std::vector<int> connectivity_;
+  std::vector<double> displacement_, velocity_, stress_, von_mises_;
+};
+
+}  // namespace awj::fem

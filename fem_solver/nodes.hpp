@@ -1,0 +1,25 @@
+#pragma once
+// Nodal state, structure of arrays.
+
+#include <vector>
+
+namespace awj::fem {
+
+struct Nodes {
+  std::vector<double> x, y, z;     // current position (m)
+  std::vector<double> x0, y0, z0;  // initial position (m)
+  std::vector<double> vx, vy, vz;  // velocity (m/s), at the same time as x
+  std::vector<double> ax, ay, az;  // total acceleration (internal + external) at the last step end
+  std::vector<double> fx_ext, fy_ext, fz_ext;  // external force (N), set by the coupling
+  std::vector<double> mass;                    // lumped mass (kg)
+  int size() const { return static_cast<int>(x.size()); }
+  void resize(int n);
+};
+
+inline void Nodes::resize(int n) {
+  for (auto* v :
+       {&x, &y, &z, &x0, &y0, &z0, &vx, &vy, &vz, &ax, &ay, &az, &fx_ext, &fy_ext, &fz_ext, &mass})
+    v->assign(static_cast<std::size_t>(n), 0.0);
+}
+
+}  // namespace awj::fem

@@ -1,0 +1,376 @@
+#include "fem_solver/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "fem_solver/box_mesher.hpp"
+#include "fem_solver/hex8.hpp"
+#include "fem_solver/hourglass.hpp"
+#include "fem_solver/parallel.hpp"
+#include "fem_solver/surface.hpp"
+
+namespace awj::fem {
+namespace {
+
+void validate_controls(const Config& c) {
+  if (!(c.time_step_scale > 0 && c.time_step_scale <= 1))
+    throw std::invalid_argument("time_step_scale must lie in (0, 1] (got " +
+                                std::to_string(c.time_step_scale) + ")");
+  if (!(c.hourglass_coefficient >= 0) || !std::isfinite(c.hourglass_coefficient))
+    throw std::invalid_argument("hourglass_coefficient must be >= 0 (got " +
+                                std::to_string(c.hourglass_coefficient) + ")");
+  if (!c.initial_velocity.allFinite())
+    throw std::invalid_argument("initial_velocity must be finite");
+}
+
+void gather_corners(const std::array<int, 8>& element, const double* x, const double* y,
+                    const double* z, HexVectors& out) {
+  for (int a = 0; a < 8; ++a) {
+    out.x[a] = x[element[a]];
+    out.y[a] = y[element[a]];
+    out.z[a] = z[element[a]];
+  }
+}
+
+}  // namespace
+
+Solver::Solver(const Config& config) : Solver(config, build_box_mesh(config.mesh)) {}
+
+Solver::Solver(const Config& config, const Mesh& mesh) : config_(config) {
+  validate(config.material, "material");
+  validate_controls(config);
+  lame_ = lame_constants(config.material);
+  wave_speed_ = p_wave_speed(config.material);
+  if (mesh.num_elements() < 1) throw std::invalid_argument("mesh.elements must not be empty");
+  for (const auto& element : mesh.elements)
+    for (int node : element)
+      if (node < 0 || node >= mesh.num_nodes())
+        throw std::invalid_argument("mesh.elements: node index " + std::to_string(node) +
+                                    " out of range");
+  const int num_nodes = mesh.num_nodes();
+  const int num_elements = mesh.num_elements();
+  nodes_.resize(num_nodes);
+  nodes_.x = nodes_.x0 = mesh.x;
+  nodes_.y = nodes_.y0 = mesh.y;
+  nodes_.z = nodes_.z0 = mesh.z;
+  std::fill(nodes_.vx.begin(), nodes_.vx.end(), config.initial_velocity.x());
+  std::fill(nodes_.vy.begin(), nodes_.vy.end(), config.initial_velocity.y());
+  std::fill(nodes_.vz.begin(), nodes_.vz.end(), config.initial_velocity.z());
+  elements_ = mesh.elements;
+
+  // Node -> (element, corner) adjacency in CSR form for the force gather.
+  node_slot_offset_.assign(static_cast<std::size_t>(num_nodes) + 1, 0);
+  for (const auto& element : elements_)
+    for (int n : element) ++node_slot_offset_[n + 1];
+  for (int n = 0; n < num_nodes; ++n) node_slot_offset_[n + 1] += node_slot_offset_[n];
+  node_slot_.resize(static_cast<std::size_t>(num_elements) * 8);
+  {
+    std::vector<int> fill(node_slot_offset_.begin(), node_slot_offset_.end() - 1);
+    for (int e = 0; e < num_elements; ++e)
+      for (int a = 0; a < 8; ++a) node_slot_[fill[elements_[e][a]]++] = 8 * e + a;
+  }
+  element_force_.assign(static_cast<std::size_t>(num_elements) * 24, 0.0);
+
+  // Element volumes; lumped mass rho V0 / 8 per corner (row-sum lumping).
+  state_.resize(num_elements);
+  std::vector<double> corner_mass(static_cast<std::size_t>(num_elements) * 8);
+  for (int e = 0; e < num_elements; ++e) {
+    HexVectors corners;
+    gather_corners(elements_[e], nodes_.x.data(), nodes_.y.data(), nodes_.z.data(), corners);
+    const double volume = hex_volume(corners);
+    if (!(volume > 0))
+      throw std::invalid_argument("mesh.elements[" + std::to_string(e) +
+                                  "] has non-positive volume " + std::to_string(volume));
+    state_.volume[e] = state_.volume0[e] = volume;
+    for (int a = 0; a < 8; ++a) corner_mass[8 * e + a] = config.material.density * volume / 8.0;
+  }
+  for (int n = 0; n < num_nodes; ++n) {
+    double mass = 0;
+    for (int k = node_slot_offset_[n]; k < node_slot_offset_[n + 1]; ++k)
+      mass += corner_mass[node_slot_[k]];
+    nodes_.mass[n] = mass;
+  }
+
+  ax_int_.assign(num_nodes, 0.0);
+  ay_int_.assign(num_nodes, 0.0);
+  az_int_.assign(num_nodes, 0.0);
+
+  // Region tolerance: a small fraction of the box size, so nodes on a region
+  // face are selected despite coordinate round-off.
+  const auto [x_lo, x_hi] = std::minmax_element(mesh.x.begin(), mesh.x.end());
+  const auto [y_lo, y_hi] = std::minmax_element(mesh.y.begin(), mesh.y.end());
+  const auto [z_lo, z_hi] = std::minmax_element(mesh.z.begin(), mesh.z.end());
+  const double extent = std::max({*x_hi - *x_lo, *y_hi - *y_lo, *z_hi - *z_lo});
+  prescribed_ = fixed_dofs(config.fixed, nodes_, 1e-9 * extent);
+  apply_prescribed_velocity(prescribed_, nodes_);
+
+  for (std::size_t w = 0; w < config.walls.size(); ++w)
+    wall_unit_normal_.push_back(
+        unit_wall_normal(config.walls[w], "walls[" + std::to_string(w) + "]"));
+  wall_force_.assign(config.walls.size(), Eigen::Vector3d::Zero());
+  wall_impulse_normal_.assign(config.walls.size(), 0.0);
+
+  surface_faces_ = exterior_faces(elements_);
+  surface_nodes_ = nodes_of_faces(surface_faces_);
+
+  update_stable_dt();
+}
+
+void Solver::update_stable_dt() {
+  const double* x = nodes_.x.data();
+  const double* y = nodes_.y.data();
+  const double* z = nodes_.z.data();
+  const int count = num_elements();
+  double smallest = std::numeric_limits<double>::infinity();
+#pragma omp parallel for reduction(min : smallest) schedule(static) if (count >= kMinParallelLoop)
+  for (int e = 0; e < count; ++e) {
+    HexVectors corners;
+    gather_corners(elements_[e], x, y, z, corners);
+    // Characteristic length L = V / A_max (LS-DYNA Theory Manual, solid time
+    // step); Courant limit dt = L / c_p.
+    const double length = hex_volume(corners) / hex_max_face_area(corners);
+    const double critical = config_.time_step_scale * length / wave_speed_;
+    state_.critical_step[e] = critical;
+    smallest = std::min(smallest, critical);
+  }
+  stable_dt_ = smallest;
+}
+
+void Solver::compute_element_forces(double dt) {
+  const double* x = nodes_.x.data();
+  const double* y = nodes_.y.data();
+  const double* z = nodes_.z.data();
+  const double* vx = nodes_.vx.data();
+  const double* vy = nodes_.vy.data();
+  const double* vz = nodes_.vz.data();
+  double* force_out = element_force_.data();
+  const double density = config_.material.density;
+  const double q_hg = config_.hourglass_coefficient;
+  const double scale_over_c = config_.time_step_scale / wave_speed_;
+  const LameConstants lame = lame_;
+  const int count = num_elements();
+
+  double internal_work = 0, hourglass_work = 0;
+  double smallest = std::numeric_limits<double>::infinity();
+  int inverted = 0;
+#pragma omp parallel for reduction(+ : internal_work, hourglass_work, inverted) \
+    reduction(min : smallest) schedule(static) if (count >= kMinParallelLoop)
+  for (int e = 0; e < count; ++e) {
+    HexVectors p, v, mid;
+    gather_corners(elements_[e], x, y, z, p);
+    gather_corners(elements_[e], vx, vy, vz, v);
+    for (int a = 0; a < 8; ++a) {
+      mid.x[a] = p.x[a] - 0.5 * dt * v.x[a];
+      mid.y[a] = p.y[a] - 0.5 * dt * v.y[a];
+      mid.z[a] = p.z[a] - 0.5 * dt * v.z[a];
+    }
+    // Velocity gradient L = sum_a v_a (x) b_a with the uniform-gradient
+    // b_a = (1/V) dV/dx_a (Flanagan & Belytschko 1981, IJNME 17:679) at the
+    // mid-step configuration x^{n+1/2}: second-order accurate strain increment.
+    HexGradient grad_mid;
+    const double volume_mid = hex_volume_gradient(mid, grad_mid);
+    HexGradient grad;
+    const double volume = hex_volume_gradient(p, grad);
+    double* f = force_out + 24 * static_cast<std::size_t>(e);
+    if (!(volume_mid > 0) || !(volume > 0)) {
+      ++inverted;
+      for (int k = 0; k < 24; ++k) f[k] = 0.0;
+      continue;
+    }
+    double L[3][3] = {};
+    for (int a = 0; a < 8; ++a) {
+      const double va[3] = {v.x[a], v.y[a], v.z[a]};
+      const double ba[3] = {grad_mid.bx[a], grad_mid.by[a], grad_mid.bz[a]};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) L[i][j] += va[i] * ba[j];
+    }
+    for (auto& row : L)
+      for (double& value : row) value /= volume_mid;
+
+    Stress s{state_.sxx[e], state_.syy[e], state_.szz[e],
+             state_.sxy[e], state_.syz[e], state_.szx[e]};
+    internal_work += dt * volume_mid * jaumann_update(lame, L, dt, s);
+    state_.sxx[e] = s.xx;
+    state_.syy[e] = s.yy;
+    state_.szz[e] = s.zz;
+    state_.sxy[e] = s.xy;
+    state_.syz[e] = s.yz;
+    state_.szx[e] = s.zx;
+    state_.volume[e] = volume;
+
+    // Internal force f_a = -sigma dV/dx_a = -V sigma b_a at x^{n+1}
+    // (Flanagan & Belytschko 1981, nodal forces of the mean-stress element).
+    double corner_force[8][3];
+    for (int a = 0; a < 8; ++a) {
+      corner_force[a][0] = -(s.xx * grad.bx[a] + s.xy * grad.by[a] + s.zx * grad.bz[a]);
+      corner_force[a][1] = -(s.xy * grad.bx[a] + s.yy * grad.by[a] + s.yz * grad.bz[a]);
+      corner_force[a][2] = -(s.zx * grad.bx[a] + s.yz * grad.by[a] + s.zz * grad.bz[a]);
+    }
+    const double kappa = hourglass_viscosity(q_hg, density, wave_speed_, volume);
+    hourglass_work += dt * add_hourglass_forces(p, v, grad, volume, kappa, corner_force);
+    for (int a = 0; a < 8; ++a)
+      for (int i = 0; i < 3; ++i) f[3 * a + i] = corner_force[a][i];
+
+    // Critical step from L = V / A_max (LS-DYNA Theory Manual, solid elements).
+    const double critical = scale_over_c * volume / hex_max_face_area(p);
+    state_.critical_step[e] = critical;
+    smallest = std::min(smallest, critical);
+  }
+  internal_energy_ += internal_work;
+  hourglass_energy_ += hourglass_work;
+  stable_dt_ = smallest;
+  if (inverted > 0)
+    throw std::runtime_error("fem: " + std::to_string(inverted) +
+                             " element(s) inverted (non-positive volume) at step " +
+                             std::to_string(steps_ + 1));
+}
+
+void Solver::gather_internal_acceleration() {
+  const double* force = element_force_.data();
+  const int* offset = node_slot_offset_.data();
+  const int* slot = node_slot_.data();
+  const double* mass = nodes_.mass.data();
+  const int count = nodes_.size();
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (int n = 0; n < count; ++n) {
+    double fx = 0, fy = 0, fz = 0;
+    for (int k = offset[n]; k < offset[n + 1]; ++k) {
+      const double* f = force + 3 * static_cast<std::size_t>(slot[k]);
+      fx += f[0];
+      fy += f[1];
+      fz += f[2];
+    }
+    const double inv_mass = 1.0 / mass[n];
+    ax_int_[n] = fx * inv_mass;
+    ay_int_[n] = fy * inv_mass;
+    az_int_[n] = fz * inv_mass;
+  }
+  zero_prescribed_acceleration(prescribed_, ax_int_.data(), ay_int_.data(), az_int_.data());
+}
+
+void Solver::step(double dt) {
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw std::invalid_argument("dt must be > 0 and finite (got " + std::to_string(dt) + ")");
+  const int count = nodes_.size();
+  Nodes& n = nodes_;
+  const double half = 0.5 * dt;
+
+  // Central differences, synchronised (velocity-Verlet) form, e.g. Belytschko,
+  // Liu & Moran 2000, Box 6.1: v^{n+1/2} = v^n + dt/2 a^n, with a^n from the
+  // stored internal force and the external force as set now.
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (int k = 0; k < count; ++k) {
+    const double inv_mass = 1.0 / n.mass[k];
+    n.vx[k] += half * (ax_int_[k] + n.fx_ext[k] * inv_mass);
+    n.vy[k] += half * (ay_int_[k] + n.fy_ext[k] * inv_mass);
+    n.vz[k] += half * (az_int_[k] + n.fz_ext[k] * inv_mass);
+  }
+  apply_prescribed_velocity(prescribed_, n);
+  // Drift: x^{n+1} = x^n + dt v^{n+1/2}.
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (int k = 0; k < count; ++k) {
+    n.x[k] += dt * n.vx[k];
+    n.y[k] += dt * n.vy[k];
+    n.z[k] += dt * n.vz[k];
+  }
+  for (std::size_t w = 0; w < wall_unit_normal_.size(); ++w) {
+    const Eigen::Vector3d impulse =
+        enforce_rigid_wall(config_.walls[w].point, wall_unit_normal_[w], n);
+    wall_force_[w] = impulse / dt;
+    wall_impulse_normal_[w] += impulse.dot(wall_unit_normal_[w]);
+  }
+
+  compute_element_forces(dt);
+  gather_internal_acceleration();
+
+  // Second half kick: v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}.
+#pragma omp parallel for schedule(static) if (count >= kMinParallelLoop)
+  for (int k = 0; k < count; ++k) {
+    const double inv_mass = 1.0 / n.mass[k];
+    n.ax[k] = ax_int_[k] + n.fx_ext[k] * inv_mass;
+    n.ay[k] = ay_int_[k] + n.fy_ext[k] * inv_mass;
+    n.az[k] = az_int_[k] + n.fz_ext[k] * inv_mass;
+    n.vx[k] += half * n.ax[k];
+    n.vy[k] += half * n.ay[k];
+    n.vz[k] += half * n.az[k];
+  }
+  zero_prescribed_acceleration(prescribed_, n.ax.data(), n.ay.data(), n.az.data());
+  apply_prescribed_velocity(prescribed_, n);
+
+  time_ += dt;
+  ++steps_;
+}
+
+int Solver::advance_to(double t_end) {
+  if (!std::isfinite(t_end) || t_end < time_)
+    throw std::invalid_argument("advance_to: t_end must be >= time() (got " +
+                                std::to_string(t_end) + ", time " + std::to_string(time_) + ")");
+  int taken = 0;
+  while (time_ < t_end) {
+    const double remaining = t_end - time_;
+    // A remainder within round-off of one stable step is taken as the last
+    // step, so no vanishing step follows.
+    if (remaining <= stable_dt_ * (1.0 + 1e-9)) {
+      step(remaining);
+      time_ = t_end;
+    } else {
+      step(stable_dt_);
+    }
+    ++taken;
+  }
+  return taken;
+}
+
+void Solver::clear_external_forces() {
+  std::fill(nodes_.fx_ext.begin(), nodes_.fx_ext.end(), 0.0);
+  std::fill(nodes_.fy_ext.begin(), nodes_.fy_ext.end(), 0.0);
+  std::fill(nodes_.fz_ext.begin(), nodes_.fz_ext.end(), 0.0);
+}
+
+void Solver::prescribe_velocity(int node, const Eigen::Vector3d& velocity) {
+  if (node < 0 || node >= nodes_.size())
+    throw std::invalid_argument("prescribe_velocity: node " + std::to_string(node) +
+                                " out of range");
+  for (int c = 0; c < 3; ++c) prescribed_.push_back({node, c, velocity[c]});
+  apply_prescribed_velocity(prescribed_, nodes_);
+}
+
+Eigen::Vector3d Solver::momentum() const {
+  double px = 0, py = 0, pz = 0;
+  const int count = nodes_.size();
+#pragma omp parallel for reduction(+ : px, py, pz) schedule(static) if (count >= kMinParallelLoop)
+  for (int k = 0; k < count; ++k) {
+    px += nodes_.mass[k] * nodes_.vx[k];
+    py += nodes_.mass[k] * nodes_.vy[k];
+    pz += nodes_.mass[k] * nodes_.vz[k];
+  }
+  return {px, py, pz};
+}
+
+double Solver::kinetic_energy() const {
+  double energy = 0;
+  const int count = nodes_.size();
+#pragma omp parallel for reduction(+ : energy) schedule(static) if (count >= kMinParallelLoop)
+  for (int k = 0; k < count; ++k)
+    energy +=
+        0.5 * nodes_.mass[k] *
+        (nodes_.vx[k] * nodes_.vx[k] + nodes_.vy[k] * nodes_.vy[k] + nodes_.vz[k] * nodes_.vz[k]);
+  return energy;
+}
+
+Eigen::Vector3d Solver::wall_force(int wall) const {
+  if (wall < 0 || wall >= static_cast<int>(wall_force_.size()))
+    throw std::out_of_range("wall_force: wall " + std::to_string(wall) + " out of range");
+  return wall_force_[wall];
+}
+
+double Solver::wall_impulse_normal(int wall) const {
+  if (wall < 0 || wall >= static_cast<int>(wall_impulse_normal_.size()))
+    throw std::out_of_range("wall_impulse_normal: wall " + std::to_string(wall) + " out of range");
+  return wall_impulse_normal_[wall];
+}
+
+}  // namespace awj::fem

@@ -1,0 +1,16 @@
+#pragma once
+// Exterior boundary of a hexahedral mesh.
+
+#include <array>
+#include <vector>
+
+namespace awj::fem {
+
+// Faces belonging to exactly one hex, oriented counter-clockwise seen from
+// outside (normal (x2-x0) x (x3-x1) points out). Deterministic order.
+std::vector<std::array<int, 4>> exterior_faces(const std::vector<std::array<int, 8>>& elements);
+
+// Sorted unique nodes of the faces.
+std::vector<int> nodes_of_faces(const std::vector<std::array<int, 4>>& faces);
+
+}  // namespace awj::fem
