@@ -1,0 +1,64 @@
+#pragma once
+// Uniform-grid spatial hash of the master segments, so each slave node tests
+// only the few segments near it: cost grows with particles + faces, not with
+// their product (bucket sort of LS-DYNA / OpenRadioss TYPE7 search, reduced
+// to one cell per query by inflating the segment boxes instead).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "coupler/contact/interface_data.hpp"
+
+namespace awj::coupler {
+
+class FaceHash {
+ public:
+  // Rebuilds the grid for this surface. Cell size is the larger of the
+  // largest face's bounding-box extent and 2 * max_particle_radius; each face
+  // is entered into every cell its inflated box overlaps. Buffers are reused.
+  void build(const SurfaceInterface& surface, double max_particle_radius);
+
+  // Faces whose inflated box overlaps the cell containing p, ascending.
+  std::span<const int> candidates(const Eigen::Vector3d& p) const;
+
+  // Cheap rejection before the closest-point projection.
+  bool inflated_box_contains(int face, const Eigen::Vector3d& p) const;
+
+  double face_extent(int face) const { return face_extent_[face]; }
+  double cell_size() const { return cell_size_; }
+  std::size_t entry_count() const { return faces_.size(); }
+
+  // A node can touch face f only within this distance of the face's box: the
+  // deepest accepted penetration max(r, extent/2) plus room for the
+  // parametric inside tolerance and round-off.
+  static double inflation(double face_extent, double max_particle_radius);
+
+ private:
+  struct CellEntry {
+    std::uint64_t key;
+    int face;
+  };
+
+  void sort_entries_by_cell();
+  bool cell_of(const Eigen::Vector3d& p, std::int64_t cell[3]) const;
+  std::uint64_t key_of(const std::int64_t cell[3]) const;
+
+  double cell_size_ = 0.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  std::int64_t dims_[3] = {0, 0, 0};
+
+  // Inflated bounding box and extent per face (structure of arrays).
+  std::vector<double> box_min_x_, box_min_y_, box_min_z_;
+  std::vector<double> box_max_x_, box_max_y_, box_max_z_;
+  std::vector<double> face_extent_;
+
+  std::vector<CellEntry> entries_, scratch_;  // (cell, face) pairs, sorted by cell
+  std::vector<std::uint64_t> cell_keys_;      // occupied cells, ascending
+  std::vector<int> cell_begin_;               // first entry of each occupied cell, + end
+  std::vector<int> faces_;                    // face of each sorted entry
+};
+
+}  // namespace awj::coupler

@@ -1,0 +1,47 @@
+#pragma once
+// Input of the contact computation: the two sides of the interface and the
+// penalty parameters, as structures of arrays (one contiguous vector per field).
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace awj::coupler {
+
+// Slave nodes: the SPH particles near the contact region.
+struct ParticleInterface {
+  std::vector<double> x, y, z;     // centre position (m)
+  std::vector<double> vx, vy, vz;  // velocity (m/s)
+  std::vector<double> mass;        // kg, > 0
+  std::vector<double> radius;      // contact radius (m), >= 0
+
+  std::size_t size() const { return x.size(); }
+};
+
+// Master segments: the target's exterior quads. Node indices are local,
+// 0..node_count()-1.
+struct SurfaceInterface {
+  std::vector<double> x, y, z;     // node position (m)
+  std::vector<double> vx, vy, vz;  // node velocity (m/s)
+  std::vector<double> mass;        // lumped node mass (kg), > 0
+  // Counter-clockwise seen from outside, so the outward normal is
+  // (x2-x0) x (x3-x1).
+  std::vector<std::array<int, 4>> faces;
+
+  std::size_t node_count() const { return x.size(); }
+  std::size_t face_count() const { return faces.size(); }
+};
+
+struct ContactParameters {
+  double penalty_scale = 0.1;  // s in k = s m*/dt^2 (LS-DYNA SOFT=1 style), > 0
+  double damping_ratio = 0.0;  // fraction of critical, c = 2 zeta sqrt(k m*), >= 0
+  double friction = 0.0;       // Coulomb coefficient, >= 0
+};
+
+// Each throws std::invalid_argument naming the offending field and value.
+void validate(const ParticleInterface& particles);
+void validate(const SurfaceInterface& surface);
+void validate(const ContactParameters& parameters);
+void validate_window(double window);
+
+}  // namespace awj::coupler

@@ -1,0 +1,186 @@
+#include "coupler/contact/penalty_contact.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+#include "coupler/contact/bilinear_quad.hpp"
+
+namespace awj::coupler {
+namespace {
+
+Eigen::Vector3d node_position(const SurfaceInterface& s, int node) { return {s.x[node], s.y[node], s.z[node]}; }
+Eigen::Vector3d node_velocity(const SurfaceInterface& s, int node) { return {s.vx[node], s.vy[node], s.vz[node]}; }
+
+QuadCorners face_corners(const SurfaceInterface& s, int face) {
+  const auto& nodes = s.faces[face];
+  return {node_position(s, nodes[0]), node_position(s, nodes[1]), node_position(s, nodes[2]),
+          node_position(s, nodes[3])};
+}
+
+// The master segment a slave node is tested against, with its projection.
+struct SelectedFace {
+  int face = -1;
+  QuadProjection projection;
+};
+
+// Among the candidate segments, the one whose projection is inside and whose
+// signed distance d = (p - x_c).n lies in [-max_depth, r_p] with the largest
+// d: the nearest segment the node is in front of or shallowly behind
+// (LS-DYNA Theory Manual, contact chapter, nearest-segment search;
+// max_depth = max(r_p, extent/2) bounds the accepted penetration like
+// OpenRadioss TYPE7's gap-limited search). Ties go to the lower face index so
+// the choice does not depend on candidate order.
+SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
+                         double radius) {
+  SelectedFace best;
+  double best_distance = -std::numeric_limits<double>::infinity();
+  for (const int face : hash.candidates(p)) {
+    if (!hash.inflated_box_contains(face, p)) continue;
+    const QuadProjection projection = project_onto_bilinear_quad(face_corners(surface, face), p);
+    if (!projection.inside) continue;
+    const double max_depth = std::max(radius, 0.5 * hash.face_extent(face));
+    const double d = projection.signed_distance;
+    if (d < -max_depth || d > radius) continue;
+    if (d > best_distance || (d == best_distance && face < best.face)) {
+      best_distance = d;
+      best.face = face;
+      best.projection = projection;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double PenaltyContact::stability_limit(double effective_mass, double stiffness) {
+  // Central differences on m x'' = -k x are stable for dt <= 2/omega,
+  // omega = sqrt(k/m) (LS-DYNA Theory Manual, time step control).
+  return 2.0 * std::sqrt(effective_mass / stiffness);
+}
+
+const ContactResult& PenaltyContact::compute(const ParticleInterface& particles, const SurfaceInterface& surface,
+                                             const ContactParameters& parameters, double window) {
+  validate(particles);
+  validate(surface);
+  validate(parameters);
+  validate_window(window);
+
+  resize_buffers(particles.size(), surface.node_count());
+  double max_radius = 0.0;
+  for (const double r : particles.radius) max_radius = std::max(max_radius, r);
+  hash_.build(surface, max_radius);
+
+  find_and_resolve_contacts(particles, surface, parameters, window);
+  scatter_reactions(surface);
+  return result_;
+}
+
+void PenaltyContact::resize_buffers(std::size_t particle_count, std::size_t node_count) {
+  // assign() keeps capacity, so steady-state windows do not allocate.
+  for (auto* v : {&result_.particle_fx, &result_.particle_fy, &result_.particle_fz, &result_.particle_xi,
+                  &result_.particle_eta, &normal_force_, &energy_})
+    v->assign(particle_count, 0.0);
+  result_.particle_face.assign(particle_count, -1);
+  for (auto* v : {&result_.node_fx, &result_.node_fy, &result_.node_fz}) v->assign(node_count, 0.0);
+}
+
+void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particles, const SurfaceInterface& surface,
+                                               const ContactParameters& parameters, double window) {
+  const std::int64_t count = static_cast<std::int64_t>(particles.size());
+  const double inverse_window = 1.0 / window;
+
+  // Each iteration writes only its own particle's slots: no locks, no atomics.
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::int64_t i = 0; i < count; ++i) {
+    const Eigen::Vector3d p(particles.x[i], particles.y[i], particles.z[i]);
+    const double radius = particles.radius[i];
+    const SelectedFace selected = select_face(hash_, surface, p, radius);
+    if (selected.face < 0) continue;
+
+    // Signed gap g = (p - x_c).n - r_p (Hallquist, Goudreau & Benson 1985,
+    // penetration check l = n.(t - c); LS-DYNA Theory Manual, contact chapter).
+    const QuadProjection& q = selected.projection;
+    assert(q.inside && std::abs(q.normal.norm() - 1.0) < 1e-12);
+    const double gap = q.signed_distance - radius;
+    if (!(gap < 0.0)) continue;
+
+    const auto& nodes = surface.faces[selected.face];
+    const auto shape = bilinear_shape_functions(q.xi, q.eta);
+    double effective_mass = particles.mass[i];
+    Eigen::Vector3d surface_velocity = Eigen::Vector3d::Zero();
+    for (int a = 0; a < 4; ++a) {
+      effective_mass = std::min(effective_mass, surface.mass[nodes[a]]);
+      surface_velocity += shape[a] * node_velocity(surface, nodes[a]);
+    }
+
+    // k = s m*/dt^2: LS-DYNA SOFT=1 soft-constraint stiffness, with the
+    // coupling window as the time step the force is held over.
+    const double stiffness = parameters.penalty_scale * effective_mass * inverse_window * inverse_window;
+    const Eigen::Vector3d& n = q.normal;
+    const Eigen::Vector3d relative_velocity = Eigen::Vector3d(particles.vx[i], particles.vy[i], particles.vz[i]) -
+                                              surface_velocity;  // v_rel = v_p - sum N_a v_a
+    const double normal_velocity = relative_velocity.dot(n);
+
+    // f_n = k(-g) - c v_n with c = 2 zeta sqrt(k m*) (LS-DYNA Theory Manual,
+    // contact damping VDC as a fraction of critical), clipped at zero so the
+    // contact never pulls (no adhesion).
+    const double damping = 2.0 * parameters.damping_ratio * std::sqrt(stiffness * effective_mass);
+    const double normal_force = std::max(0.0, stiffness * (-gap) - damping * normal_velocity);
+
+    // Coulomb friction, f_t = -min(mu f_n, m*|v_t|/dt) v_t/|v_t|: the cap
+    // can at most stop the relative slip within one window, which keeps the
+    // explicit update stable (LS-DYNA Theory Manual, contact friction; the
+    // same velocity-limited form as OpenRadioss TYPE7 with viscous friction).
+    Eigen::Vector3d force = normal_force * n;
+    const Eigen::Vector3d tangential_velocity = relative_velocity - normal_velocity * n;
+    const double slip_speed = tangential_velocity.norm();
+    if (parameters.friction > 0.0 && slip_speed > 0.0) {
+      const double friction_force =
+          std::min(parameters.friction * normal_force, effective_mass * slip_speed * inverse_window);
+      force -= (friction_force / slip_speed) * tangential_velocity;
+    }
+
+    result_.particle_fx[i] = force.x();
+    result_.particle_fy[i] = force.y();
+    result_.particle_fz[i] = force.z();
+    result_.particle_face[i] = selected.face;
+    result_.particle_xi[i] = q.xi;
+    result_.particle_eta[i] = q.eta;
+    normal_force_[i] = normal_force;
+    energy_[i] = 0.5 * stiffness * gap * gap;  // penalty energy 1/2 k g^2
+  }
+}
+
+void PenaltyContact::scatter_reactions(const SurfaceInterface& surface) {
+  // Serial: several particles may push on the same node. The reaction -F is
+  // distributed to the segment nodes with the shape functions at the contact
+  // point, f_a = -N_a(xi_c, eta_c) F (Hallquist, Goudreau & Benson 1985;
+  // LS-DYNA Theory Manual, contact chapter), so momentum is conserved.
+  result_.normal_force_sum = 0.0;
+  result_.penalty_energy = 0.0;
+  result_.active_pairs = 0;
+  const std::size_t count = result_.particle_face.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    const int face = result_.particle_face[i];
+    if (face < 0) continue;
+    const auto shape = bilinear_shape_functions(result_.particle_xi[i], result_.particle_eta[i]);
+    const auto& nodes = surface.faces[face];
+    for (int a = 0; a < 4; ++a) {
+      result_.node_fx[nodes[a]] -= shape[a] * result_.particle_fx[i];
+      result_.node_fy[nodes[a]] -= shape[a] * result_.particle_fy[i];
+      result_.node_fz[nodes[a]] -= shape[a] * result_.particle_fz[i];
+    }
+    result_.normal_force_sum += normal_force_[i];
+    result_.penalty_energy += energy_[i];
+    ++result_.active_pairs;
+  }
+
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (std::size_t a = 0; a < result_.node_fx.size(); ++a)
+    total += Eigen::Vector3d(result_.node_fx[a], result_.node_fy[a], result_.node_fz[a]);
+  result_.total_force_on_surface = total;
+}
+
+}  // namespace awj::coupler

@@ -1,0 +1,84 @@
+#include "protocol/solver_main.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "protocol/case_file.hpp"
+#include "protocol/channel.hpp"
+#include "protocol/command_line.hpp"
+
+namespace awj::protocol {
+
+int run_alone(Participant& p, const cases::Case& c) {
+  wire::Welcome w;
+  w.set_protocol_version(kProtocolVersion);
+  w.set_case_title(c.title());
+  w.set_end_time(c.end_time());
+  w.set_output_interval(c.output_interval());
+  if (p.role() == wire::PARTICLES) *w.mutable_particles_case() = c.sph();
+  if (p.role() == wire::SURFACE) *w.mutable_surface_case() = c.fem();
+  try {
+    p.configure(w);
+    double t = 0;
+    while (t < c.end_time()) {
+      const double next = std::min(t + c.output_interval(), c.end_time());
+      p.advance_to(next);
+      t = next;
+      std::cerr << p.name() << ": t = " << t << " s (" << int(100 * t / c.end_time()) << " %)\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << p.name() << ": error: " << e.what() << "\n";
+    p.finish(false, e.what());
+    return 1;
+  }
+  p.finish(true, "end time reached");
+  return 0;
+}
+
+int solver_main(int argc, char** argv, const std::string& program, const ParticipantFactory& make) {
+  CommandLine cl(argc, argv, program,
+                 "(--connect ENDPOINT | --case FILE) [--out DIR] [--name NAME] [--join-timeout S]",
+                 {"--connect", "--case", "--out", "--name", "--join-timeout"}, {});
+  if (!cl.ok()) return kExitBadInput;
+  if (cl.has("--connect") == cl.has("--case")) {
+    std::cerr << program << ": give exactly one of --connect ENDPOINT (coupled) or --case FILE (alone)\n";
+    return kExitBadInput;
+  }
+  const std::string out = cl.value("--out", ".");
+  std::filesystem::create_directories(out);
+  auto p = make(cl.value("--name", program), out);
+
+  if (cl.has("--case")) {
+    cases::Case c;
+    try {
+      c = load_case(cl.value("--case"));
+    } catch (const CaseError& e) {
+      std::cerr << program << ": refused case: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    const bool mine = p->role() == wire::PARTICLES ? c.has_sph() : c.has_fem();
+    if (!mine || is_coupled(c)) {
+      std::cerr << program << ": refused case: " << cl.value("--case") << ": "
+                << (mine ? "this case couples an sph and an fem part; run it with ./run_coupled.sh"
+                         : "this case has no part for " + program)
+                << "\n";
+      return kExitBadInput;
+    }
+    return run_alone(*p, c);
+  }
+
+  ParticipantOptions o;
+  o.endpoint = cl.value("--connect");
+  if (cl.has("--join-timeout")) {
+    try {
+      o.join_timeout = std::chrono::milliseconds(static_cast<long long>(std::stod(cl.value("--join-timeout")) * 1000));
+    } catch (const std::exception&) {
+      std::cerr << program << ": --join-timeout needs seconds, got '" << cl.value("--join-timeout") << "'\n";
+      return kExitBadInput;
+    }
+  }
+  return run_participant(*p, o);
+}
+
+}  // namespace awj::protocol
