@@ -132,6 +132,11 @@ void CouplingServer::join() {
       reply.mutable_error()->set_reason(why);
       channel_->send(in.peer, reply);
     };
+    if (find(in.peer)) {
+      // A participant that joined early may already send its first State.
+      early_.push_back(std::move(in));
+      continue;
+    }
     if (!in.envelope.has_hello()) {
       refuse("the first message must be Hello");
       continue;
@@ -151,7 +156,11 @@ void CouplingServer::join() {
       refuse(std::string("a ") + role_name(h.role()) + " participant has already joined");
       continue;
     }
-    peers_.push_back(Peer{in.peer, h.role(), h.name().empty() ? in.peer : h.name()});
+    Peer joined;
+    joined.id = in.peer;
+    joined.role = h.role();
+    joined.name = h.name().empty() ? in.peer : h.name();
+    peers_.push_back(std::move(joined));
     wire::Welcome& w = *reply.mutable_welcome();
     w.set_protocol_version(protocol::kProtocolVersion);
     w.set_case_title(case_.title());
@@ -178,7 +187,12 @@ void CouplingServer::collect_states() {
   while (!all_stated()) {
     std::variant<protocol::Incoming, protocol::Disconnected> got;
     try {
-      got = channel_->receive(silence_timeout_);
+      if (!early_.empty()) {
+        got = std::move(early_.front());
+        early_.erase(early_.begin());
+      } else {
+        got = channel_->receive(silence_timeout_);
+      }
     } catch (const protocol::Timeout&) {
       std::string silent;
       for (const auto& p : peers_) if (!p.has_state) silent += (silent.empty() ? "" : ", ") + describe(p);
@@ -238,6 +252,8 @@ void CouplingServer::run_window() {
     r_min = *lo;
     r_max = *hi;
   }
+  // The region must reach particles not sent yet: use the largest radius of all.
+  if (sph) r_max = std::max(r_max, sph->state.particles().max_radius());
   in.min_contact_radius = fem ? r_min : 0.0;
   in.closing_speed = (sph ? sph->state.particles().max_speed() : 0.0) + (fem ? fem->state.surface().max_speed() : 0.0);
   in.time_left = case_.end_time() - time_;

@@ -60,6 +60,7 @@ class CouplingServer {
   ContactParameters contact_params_;
   std::unique_ptr<protocol::CouplerChannel> channel_;
   std::vector<Peer> peers_;
+  std::vector<protocol::Incoming> early_;  // messages that arrived while others were still joining
 
   ParticleInterface particles_;
   SurfaceInterface surface_;

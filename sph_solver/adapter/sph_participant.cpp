@@ -58,12 +58,14 @@ void SphParticipant::write_state(wire::State& s, const wire::Box& region) {
   s.set_compute_seconds(last_compute_s_);
   wire::ParticleState& ps = *s.mutable_particles();
   sent_.clear();
-  double vmax2 = 0;
+  double vmax2 = 0, rmax = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     vmax2 = std::max(vmax2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+    rmax = std::max(rmax, p.radius[i]);
     if (in_box(region, p.x[i], p.y[i], p.z[i])) sent_.push_back(static_cast<int>(i));
   }
   ps.set_max_speed(std::sqrt(vmax2));
+  ps.set_max_radius(rmax);
   const int n = static_cast<int>(sent_.size());
   ps.mutable_id()->Reserve(n);
   ps.mutable_position()->Reserve(3 * n);

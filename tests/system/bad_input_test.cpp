@@ -1,0 +1,109 @@
+// What a user sees when the input is wrong: one message naming file:line, the
+// field, the value and what is allowed, and exit code 2, before anything runs.
+// Also what a participant sees when its peer never comes.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+
+#include "run_support.hpp"
+
+namespace awj::system_test {
+namespace {
+
+std::string write_case(const std::string& dir, const std::string& text) {
+  const std::string path = dir + "/case.textproto";
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kSmallCoupled = R"(end_time: 1e-7
+sph { jet { tip { x: 0 y: 0 z: 1e-4 } direction { x: 0 y: 0 z: -1 }
+            diameter: 4e-4 length: 4e-4 speed: 100 spacing: 1e-4 } }
+fem { material { density: -7860 }
+      mesh { x { min: -1e-3 max: 1e-3 cells: 2 } y { min: -1e-3 max: 1e-3 cells: 2 } z { min: -1e-3 max: 0 cells: 1 } } }
+)";
+
+TEST(BadInput, RunCoupledRefusesNegativeDensityWithExitCode2BeforeStartingAnything) {
+  const std::string out = fresh_out_dir("bad_density");
+  const Result r = run_coupled(write_case(out, kSmallCoupled), out, 56110);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("case.textproto:4: fem.material.density = -7860: out of range: it must be > 0 (kg/m^3)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(std::ifstream(out + "/coupler.log").good()) << "nothing may start on a refused case";
+}
+
+TEST(BadInput, CouplerRefusesUnknownFieldWithExitCode2) {
+  const std::string out = fresh_out_dir("bad_field");
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/coupler' --check --case " +
+                       write_case(out, "end_time: 1\nend_tim: 2\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("case.textproto:2:8: unknown field 'end_tim' in awj.cases.Case"), std::string::npos)
+      << r.output;
+}
+
+TEST(BadInput, SolverRefusesWrongTypeWithExitCode2) {
+  const std::string out = fresh_out_dir("bad_type");
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/fem_solver' --case " +
+                       write_case(out, "end_time: \"soon\"\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("case.textproto:1:11: wrong type or syntax: Expected double"), std::string::npos)
+      << r.output;
+}
+
+TEST(BadInput, ZeroEndTimeIsRefusedByTheSolverAlone) {
+  const std::string out = fresh_out_dir("bad_end");
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/fem_solver' --case " +
+                       write_case(out, "end_time: 0\nfem { mesh { } }\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("case.textproto:1: end_time = 0: out of range: it must be > 0 (s)"), std::string::npos)
+      << r.output;
+}
+
+TEST(BadInput, MissingMeshIsRefusedWithWhatToAdd) {
+  const std::string out = fresh_out_dir("bad_mesh");
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/fem_solver' --case " +
+                       write_case(out, "end_time: 1\nfem { }\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("case.textproto:2: fem.mesh: missing. Add 'mesh {"), std::string::npos) << r.output;
+}
+
+TEST(BadInput, SolverAloneRefusesACoupledCase) {
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/sph_solver' --case " +
+                       source_path("cases/jet_on_plate.textproto"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("this case couples an sph and an fem part; run it with ./run_coupled.sh"), std::string::npos)
+      << r.output;
+}
+
+TEST(BadInput, UnknownOptionIsRefusedWithTheUsage) {
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/coupler' --cse x");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown argument '--cse'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("usage: coupler --case FILE"), std::string::npos) << r.output;
+}
+
+TEST(MissingPeer, ParticipantGivesUpOnAnAbsentCouplerNamingTheEndpoint) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/sph_solver' --connect tcp://127.0.0.1:56111 --join-timeout 1 --out " +
+                       fresh_out_dir("no_coupler"));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("tcp://127.0.0.1:56111"), std::string::npos) << r.output;
+  EXPECT_LT(s, 10.0);
+}
+
+TEST(MissingPeer, CouplerGivesUpOnAParticipantThatNeverJoinsNamingIt) {
+  const std::string out = fresh_out_dir("no_participant");
+  std::string text = kSmallCoupled;
+  text.replace(text.find("density: -7860"), 14, "density: 7860");
+  text += "coupling { join_timeout: 1 }\n";
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/coupler' --case " + write_case(out, text) +
+                       " --bind tcp://127.0.0.1:56112 --out " + out + " --quiet");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no particles, surface participant joined within 1"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace awj::system_test

@@ -1,0 +1,116 @@
+// cases/water_hammer: the peak pressure at first contact of a water column with
+// a thick steel target is the water-hammer (Hugoniot) pressure p = rho0 Us up,
+// up = v, Us from the water Hugoniot Us = C + S1 up + S2 up (up/Us) + S3 up (up/Us)^2
+// (Mie-Gruneisen coefficients of Wang et al. 2010, Table 2). At v = 447.2 m/s:
+// Us = 2467.2 m/s, p = 1.1033 GPa. Tolerance 15 % (the bound; the
+// steel's compliance alone lowers the interface value by about 7 %).
+//
+// What is measured: the pressure the water exerts at the wall, as the mean
+// pressure of the particles in the column's core (radius R/2) within two
+// spacings of the wall, from the snapshots; its peak over the first-contact
+// phase, which ends when the release wave from the column's rim reaches the
+// core, (R - R/2)/Us after contact. A single particle's pressure is not a
+// wall pressure, and later peaks (reflections) are not "first contact".
+#include <gtest/gtest.h>
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+#include "protocol/case_file.hpp"
+#include "run_support.hpp"
+
+namespace awj::system_test {
+namespace {
+
+constexpr double kTolerance = 0.15;
+
+/// Shock velocity of the water Hugoniot for particle velocity up (fixed point).
+double shock_velocity(const cases::MieGruneisen& w, double up) {
+  double us = w.c0() + w.s1() * up;
+  for (int i = 0; i < 200; ++i) {
+    const double r = up / us;
+    us = w.c0() + w.s1() * up + w.s2() * up * r + w.s3() * up * r * r;
+  }
+  return us;
+}
+
+struct Snapshot {
+  double time;
+  std::vector<double> xyz, p;
+};
+
+Snapshot read_snapshot(const std::string& path) {
+  Snapshot s;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t a = H5Aopen(f, "time", H5P_DEFAULT);
+  H5Aread(a, H5T_NATIVE_DOUBLE, &s.time);
+  H5Aclose(a);
+  for (auto [name, out] : {std::pair{"coordinates", &s.xyz}, std::pair{"pressure", &s.p}}) {
+    const hid_t d = H5Dopen(f, name, H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    out->resize(H5Sget_simple_extent_npoints(space));
+    if (!out->empty()) H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out->data());
+    H5Sclose(space);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  return s;
+}
+
+/// Mean pressure of the core particles (distance from the axis < r_core) within `depth` of the lowest one.
+double core_wall_pressure(const Snapshot& s, double r_core, double depth) {
+  double zmin = 1e300;
+  const std::size_t n = s.p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::hypot(s.xyz[3 * i], s.xyz[3 * i + 1]) < r_core) zmin = std::min(zmin, s.xyz[3 * i + 2]);
+  }
+  double sum = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::hypot(s.xyz[3 * i], s.xyz[3 * i + 1]) < r_core && s.xyz[3 * i + 2] < zmin + depth) {
+      sum += s.p[i];
+      ++count;
+    }
+  }
+  return count ? sum / count : 0.0;
+}
+
+TEST(WaterHammer, PeakPressureAtFirstContactIsTheHugoniotPressure) {
+  const std::string case_file = source_path("cases/water_hammer.textproto");
+  const cases::Case c = protocol::load_case(case_file);
+  const auto& w = c.sph().water().eos();
+  const double up = c.sph().jet(0).speed();
+  const double expected = w.rho0() * shock_velocity(w, up) * up;
+  EXPECT_NEAR(expected, 1.1033e9, 1e-4 * 1.1033e9);  // the published check value
+
+  const std::string out = fresh_out_dir("water_hammer");
+  const Result r = run_coupled(case_file, out, 56103);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const double radius = c.sph().jet(0).diameter() / 2, spacing = c.sph().jet(0).spacing();
+  const double phase = (radius - radius / 2) / shock_velocity(w, up);
+  std::vector<std::pair<double, double>> history;  // time, core wall pressure
+  for (const auto& e : std::filesystem::directory_iterator(out)) {
+    const std::string name = e.path().filename();
+    if (name.rfind("sph_0", 0) != 0 || e.path().extension() != ".h5") continue;
+    const Snapshot s = read_snapshot(e.path());
+    history.emplace_back(s.time, core_wall_pressure(s, radius / 2, 2 * spacing));
+  }
+  std::sort(history.begin(), history.end());
+  double t_contact = -1, peak = 0;
+  for (const auto& [t, p] : history) {
+    if (t_contact < 0 && p > 0.01 * expected) t_contact = t;
+    if (t_contact >= 0 && t <= t_contact + phase) peak = std::max(peak, p);
+  }
+  ASSERT_GE(t_contact, 0) << "the column never reached the plate";
+  ASSERT_LT(t_contact + phase, c.end_time());
+  std::printf("peak core wall pressure %.4g Pa over [%.3g, %.3g] s, Hugoniot rho0 Us up = %.4g Pa, ratio %.3f\n", peak,
+              t_contact, t_contact + phase, expected, peak / expected);
+  EXPECT_NEAR(peak, expected, kTolerance * expected);
+}
+
+}  // namespace
+}  // namespace awj::system_test
