@@ -110,9 +110,31 @@ done
 ((tty)) && echo >&2
 
 if [[ -n $failed ]]; then
+  # The others should notice and stop by themselves within seconds; then make sure.
+  for _ in $(seq 1 50); do
+    alive=0
+    for i in "${!pids[@]}"; do
+      [[ -n ${done_rc[$i]:-} ]] && continue
+      if kill -0 "${pids[$i]}" 2>/dev/null; then alive=1; else wait "${pids[$i]}"; done_rc[$i]=$?; fi
+    done
+    ((alive)) || break
+    sleep 0.1
+  done
   stop_all
-  why=$(grep -m1 -E "error" "$out/$failed.log" || tail -n 1 "$out/$failed.log")
-  echo "run_coupled.sh: $failed failed (exit $rc_failed): $why" >&2
+  # The cause first: a process killed by a signal, then the first that failed.
+  for i in "${!pids[@]}"; do
+    rc=${done_rc[$i]:-}
+    if [[ -n $rc ]] && ((rc > 128)); then
+      echo "run_coupled.sh: ${names[$i]} was killed by signal $((rc - 128)) ($(kill -l $((rc - 128)) 2>/dev/null))" >&2
+    fi
+  done
+  for i in "${!pids[@]}"; do
+    rc=${done_rc[$i]:-}
+    if [[ -n $rc ]] && ((rc > 0 && rc <= 128)); then
+      why=$(grep -m1 -E "error" "$out/${names[$i]}.log" || tail -n 1 "$out/${names[$i]}.log")
+      echo "run_coupled.sh: ${names[$i]} failed (exit $rc): $why" >&2
+    fi
+  done
   echo "run_coupled.sh: logs in $out/*.log" >&2
   exit 1
 fi

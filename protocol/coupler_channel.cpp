@@ -22,33 +22,44 @@ CouplerChannel::~CouplerChannel() = default;
 
 std::variant<Incoming, Disconnected> CouplerChannel::receive(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
+  auto read_message = [&]() -> std::optional<Incoming> {
+    zmq::message_t id, body;
+    if (!socket_.recv(id, zmq::recv_flags::dontwait)) return std::nullopt;
+    if (!id.more()) return std::nullopt;
+    (void)socket_.recv(body);
+    while (body.more()) (void)socket_.recv(body);  // v1 sends one frame; ignore extras
+    std::string peer = id.to_string();
+    const int fd = body.get(ZMQ_SRCFD);
+    if (fd >= 0) peer_of_fd_[fd] = peer;
+    return Incoming{peer, decode(body)};
+  };
   while (true) {
-    // Disconnects first, so a dead peer is reported even if others keep talking.
+    // Queued messages first: a peer's last words (Goodbye, Error) arrive
+    // before the news that its connection closed.
+    if (auto m = read_message()) return std::move(*m);
     while (auto ev = monitor_.read()) {
       if (ev->event == ZMQ_EVENT_DISCONNECTED) {
-        auto it = peer_of_fd_.find(ev->fd);
-        if (it != peer_of_fd_.end()) {
-          std::string peer = it->second;
-          peer_of_fd_.erase(it);
-          return Disconnected{peer};
+        if (auto m = read_message()) {
+          pending_disconnects_.push_back(ev->fd);
+          return std::move(*m);
         }
+        pending_disconnects_.push_back(ev->fd);
+      }
+    }
+    while (!pending_disconnects_.empty()) {
+      const int fd = pending_disconnects_.front();
+      pending_disconnects_.erase(pending_disconnects_.begin());
+      auto it = peer_of_fd_.find(fd);
+      if (it != peer_of_fd_.end()) {
+        std::string peer = it->second;
+        peer_of_fd_.erase(it);
+        return Disconnected{peer};
       }
     }
     zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {monitor_.socket().handle(), 0, ZMQ_POLLIN, 0}};
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) throw Timeout("no message within " + std::to_string(timeout.count() / 1000.0) + " s");
     zmq::poll(items, 2, left);
-    if (items[0].revents & ZMQ_POLLIN) {
-      zmq::message_t id, body;
-      (void)socket_.recv(id);
-      if (!id.more()) continue;
-      (void)socket_.recv(body);
-      while (body.more()) (void)socket_.recv(body);  // v1 sends one frame; ignore extras
-      std::string peer = id.to_string();
-      const int fd = body.get(ZMQ_SRCFD);
-      if (fd >= 0) peer_of_fd_[fd] = peer;
-      return Incoming{peer, decode(body)};
-    }
   }
 }
 

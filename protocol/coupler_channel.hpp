@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "protocol/channel.hpp"
 
@@ -39,6 +40,7 @@ class CouplerChannel {
   zmq::socket_t socket_;
   ConnectionMonitor monitor_;
   std::map<int, std::string> peer_of_fd_;  // learnt from each message's source fd
+  std::vector<int> pending_disconnects_;   // fds whose close is not reported yet
 };
 
 }  // namespace awj::protocol

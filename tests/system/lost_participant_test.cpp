@@ -69,7 +69,9 @@ TEST(LostParticipant, KilledSolverStopsTheOthersWithinSecondsAndLeavesReadableFi
   EXPECT_EQ(WEXITSTATUS(status), 1);
 
   const std::string said = read_text(out + "/run_coupled.out");
-  EXPECT_NE(said.find("sph_solver failed"), std::string::npos) << said;
+  EXPECT_NE(said.find("sph_solver was killed by signal 9"), std::string::npos) << said;
+  EXPECT_NE(said.find("fem_solver failed (exit 1)"), std::string::npos) << said;
+  EXPECT_NE(said.find("coupler failed (exit 1)"), std::string::npos) << said;
   const std::string coupler_log = read_text(out + "/coupler.log");
   EXPECT_NE(coupler_log.find("lost participant 'sph_solver' (particles)"), std::string::npos) << coupler_log;
   const std::string fem_log = read_text(out + "/fem_solver.log");
