@@ -22,9 +22,9 @@ add_library(protocol_case STATIC case_file.cpp case_checks.cpp case_error.cpp co
 target_include_directories(protocol_case PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protocol_case PUBLIC protocol_messages)
 
-add_library(protocol_transport STATIC channel.cpp coupler_channel.cpp participant_channel.cpp participant_loop.cpp solver_main.cpp)
+add_library(protocol_transport STATIC channel.cpp coupler_channel.cpp participant_channel.cpp participant_loop.cpp solver_main.cpp solver_participant.cpp)
 target_include_directories(protocol_transport PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(protocol_transport PUBLIC protocol_messages protocol_case cppzmq)
+target_link_libraries(protocol_transport PUBLIC protocol_messages protocol_case protocol_output cppzmq)
 
 foreach(part output)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST AWJ_SKIP)

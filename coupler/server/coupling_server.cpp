@@ -339,6 +339,9 @@ void CouplingServer::run_window() {
                         sph ? sph->state.compute_seconds() : 0.0, fem ? fem->state.compute_seconds() : 0.0,
                         contact_s, seconds_since(wall0)};
   history_.append(row);
+  compute_seconds_[0] += row[13];
+  compute_seconds_[1] += row[14];
+  loop_seconds_ += row[16];
   if (time_ >= next_flush_) {
     history_.flush();
     next_flush_ += case_.output_interval();
@@ -405,7 +408,16 @@ void CouplingServer::write_summary(bool ok, const std::string& why) const {
   s.set("time_reached", time_);
   s.set("windows", windows_);
   s.set("wall_seconds", seconds_since(started_));
-  s.set("contact_seconds", contact_seconds_);
+  // Coupling overhead: the part of the loop's wall time that the slower
+  // participant did not spend computing (docs/performance.md).
+  auto& t = s.object("timing");
+  t.set("window_loop_seconds", loop_seconds_);
+  t.set("sph_compute_seconds", compute_seconds_[0]);
+  t.set("fem_compute_seconds", compute_seconds_[1]);
+  t.set("contact_seconds", contact_seconds_);
+  const double slowest = std::max(compute_seconds_[0], compute_seconds_[1]);
+  t.set("coupling_overhead", loop_seconds_ > 0 ? 1 - slowest / loop_seconds_ : 0.0);
+  t.set("seconds_per_window", windows_ ? loop_seconds_ / windows_ : 0.0);
   auto& k = s.object("results");
   k.set("impulse_on_surface", std::vector<double>{impulse_[0], impulse_[1], impulse_[2]});
   k.set("contact_work", contact_work_);

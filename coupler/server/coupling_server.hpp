@@ -75,6 +75,8 @@ class CouplingServer {
   double contact_work_ = 0;
   double peak_normal_force_ = 0;
   double contact_seconds_ = 0;
+  double compute_seconds_[2] = {0, 0};  // sph, fem: sum of the compute times they report
+  double loop_seconds_ = 0;             // wall time of the window loop
   std::chrono::steady_clock::time_point started_, last_progress_;
 };
 

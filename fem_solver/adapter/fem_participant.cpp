@@ -10,38 +10,27 @@
 #include "protocol/output/run_summary.hpp"
 
 namespace awj::fem {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-}  // namespace
-
 FemParticipant::FemParticipant(std::string name, std::string out_dir)
-    : name_(std::move(name)), out_dir_(std::move(out_dir)) {}
+    : SolverParticipant(std::move(name), "fem_solver", std::move(out_dir)) {}
 
 void FemParticipant::configure(const wire::Welcome& w) {
   if (!w.has_surface_case()) throw std::runtime_error("the coupler sent no surface (fem) part of the case");
-  case_title_ = w.case_title();
-  output_interval_ = w.output_interval();
-  next_output_ = output_interval_;
+  begin(w);
   const Config config = config_from_case(w.surface_case());
   solver_ = std::make_unique<Solver>(config);
-  series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir_, "fem", protocol::output::Topology::Hexahedra);
+  series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir(), "fem", protocol::output::Topology::Hexahedra);
   momentum0_ = solver_->momentum();
   peak_wall_force_.assign(config.walls.size(), 0.0);
   connectivity_.clear();
   for (const auto& e : solver_->elements()) connectivity_.insert(connectivity_.end(), e.begin(), e.end());
-  std::fprintf(stderr, "%s: %d nodes, %d hexahedra, %zu surface faces, initial stable step %.4g s\n", name_.c_str(),
+  std::fprintf(stderr, "%s: %d nodes, %d hexahedra, %zu surface faces, initial stable step %.4g s\n", name().c_str(),
                solver_->nodes().size(), solver_->num_elements(), solver_->surface_faces().size(), solver_->stable_dt());
   write_snapshot();
 }
 
 void FemParticipant::write_state(wire::State& s, const wire::Box& /*region*/) {
   const Nodes& n = solver_->nodes();
-  s.set_time(solver_->time());
-  s.set_stable_dt(solver_->stable_dt());
-  s.set_substeps(last_substeps_);
-  s.set_compute_seconds(last_compute_s_);
+  state_head(s, solver_->time(), solver_->stable_dt());
   wire::SurfaceState& ss = *s.mutable_surface();
   const std::vector<int>& nodes = solver_->surface_nodes();
   const int k = static_cast<int>(nodes.size());
@@ -81,18 +70,12 @@ void FemParticipant::read_forces(const wire::Advance& a) {
 }
 
 int FemParticipant::advance_to(double t_end) {
-  const auto t0 = Clock::now();
-  last_substeps_ = solver_->advance_to(t_end);
-  last_compute_s_ = std::chrono::duration<double>(Clock::now() - t0).count();
-  compute_s_ += last_compute_s_;
+  const int steps = timed([&] { return solver_->advance_to(t_end); });
   for (std::size_t w = 0; w < peak_wall_force_.size(); ++w) {
     peak_wall_force_[w] = std::max(peak_wall_force_[w], solver_->wall_force(static_cast<int>(w)).norm());
   }
-  if (solver_->time() >= next_output_ * (1 - 1e-12)) {
-    write_snapshot();
-    while (next_output_ <= solver_->time() * (1 + 1e-12)) next_output_ += output_interval_;
-  }
-  return last_substeps_;
+  if (snapshot_due(solver_->time())) write_snapshot();
+  return steps;
 }
 
 void FemParticipant::write_snapshot() {
@@ -128,12 +111,7 @@ void FemParticipant::write_snapshot() {
 }
 
 std::string FemParticipant::finish(bool ok, const std::string& why) {
-  protocol::output::RunSummary s;
-  s.set("program", "fem_solver");
-  s.set("name", name_);
-  s.set("case", case_title_);
-  s.set("ok", ok);
-  s.set("reason", why);
+  protocol::output::RunSummary s = summary_head(ok, why);
   if (solver_) {
     write_snapshot();
     const Eigen::Vector3d m = solver_->momentum();
@@ -141,7 +119,6 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
     s.set("elements", solver_->num_elements());
     s.set("steps", solver_->steps());
     s.set("time_reached", solver_->time());
-    s.set("compute_seconds", compute_s_);
     s.set("snapshots", static_cast<long long>(series_->count()));
     auto& r = s.object("results");
     r.set("momentum_initial", std::vector<double>{momentum0_.x(), momentum0_.y(), momentum0_.z()});
@@ -154,9 +131,7 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
     r.set("wall_impulse_normal", impulses);
     r.set("wall_peak_force", peak_wall_force_);
   }
-  s.write(out_dir_ + "/" + name_ + "_summary.json");
-  std::cout << s.to_string() << "\n";
-  return s.to_string();
+  return publish(s);
 }
 
 }  // namespace awj::fem

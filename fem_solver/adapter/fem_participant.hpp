@@ -10,16 +10,15 @@
 
 #include "fem_solver/solver.hpp"
 #include "protocol/output/snapshot_series.hpp"
-#include "protocol/participant_loop.hpp"
+#include "protocol/solver_participant.hpp"
 
 namespace awj::fem {
 
-class FemParticipant : public protocol::Participant {
+class FemParticipant : public protocol::SolverParticipant {
  public:
   FemParticipant(std::string name, std::string out_dir);
 
   wire::Role role() const override { return wire::SURFACE; }
-  std::string name() const override { return name_; }
   std::vector<std::string> capabilities() const override { return {"subcycling"}; }
   void configure(const wire::Welcome& welcome) override;
   void write_state(wire::State& state, const wire::Box& region) override;
@@ -30,13 +29,9 @@ class FemParticipant : public protocol::Participant {
  private:
   void write_snapshot();
 
-  std::string name_, out_dir_, case_title_;
-  double output_interval_ = 0, next_output_ = 0;
   std::unique_ptr<Solver> solver_;
   std::unique_ptr<protocol::output::SnapshotSeries> series_;
   long long sent_revision_ = -1;  // face revision last sent to the coupler
-  int last_substeps_ = 0;
-  double last_compute_s_ = 0, compute_s_ = 0;
   double last_snapshot_time_ = -1;
   std::vector<double> peak_wall_force_;
   Eigen::Vector3d momentum0_ = Eigen::Vector3d::Zero();

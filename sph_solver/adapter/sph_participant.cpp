@@ -12,8 +12,6 @@
 namespace awj::sph {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 bool in_box(const wire::Box& b, double x, double y, double z) {
   if (b.unbounded()) return true;
   return x >= b.lo_x() && x <= b.hi_x() && y >= b.lo_y() && y <= b.hi_y() && z >= b.lo_z() && z <= b.hi_z();
@@ -22,29 +20,27 @@ bool in_box(const wire::Box& b, double x, double y, double z) {
 }  // namespace
 
 SphParticipant::SphParticipant(std::string name, std::string out_dir)
-    : name_(std::move(name)), out_dir_(std::move(out_dir)) {}
+    : SolverParticipant(std::move(name), "sph_solver", std::move(out_dir)) {}
 
 void SphParticipant::configure(const wire::Welcome& w) {
   if (!w.has_particles_case()) throw std::runtime_error("the coupler sent no particles (sph) part of the case");
-  case_title_ = w.case_title();
-  output_interval_ = w.output_interval();
-  next_output_ = output_interval_;
+  begin(w);
   const Config config = config_from_case(w.particles_case());
   solver_ = std::make_unique<Solver>(config);
-  series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir_, "sph", protocol::output::Topology::Points);
+  series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir(), "sph", protocol::output::Topology::Points);
   momentum0_ = solver_->momentum();
   kinetic0_ = solver_->kinetic_energy();
   const Particles& p = solver_->particles();
   double mass = 0;
   for (double m : p.mass) mass += m;
-  std::fprintf(stderr, "%s: %zu particles, %.6g kg, initial stable step %.4g s\n", name_.c_str(), p.size(), mass,
+  std::fprintf(stderr, "%s: %zu particles, %.6g kg, initial stable step %.4g s\n", name().c_str(), p.size(), mass,
                solver_->stable_dt());
   for (std::size_t j = 0; j < config.jets.size(); ++j) {
     const JetColumn& jet = config.jets[j];
     const double area = M_PI * jet.diameter * jet.diameter / 4;
     const double rho = config.material.eos.rho0;
     // A full-density column carries rho A v; docs/cases.md says how that compares with a real AWJ.
-    std::fprintf(stderr, "%s: jet %zu: mass flow rho A v = %.6g kg/s, momentum flux rho A v^2 = %.6g N\n", name_.c_str(),
+    std::fprintf(stderr, "%s: jet %zu: mass flow rho A v = %.6g kg/s, momentum flux rho A v^2 = %.6g N\n", name().c_str(),
                  j, rho * area * jet.speed, rho * area * jet.speed * jet.speed);
   }
   write_snapshot();
@@ -52,10 +48,7 @@ void SphParticipant::configure(const wire::Welcome& w) {
 
 void SphParticipant::write_state(wire::State& s, const wire::Box& region) {
   const Particles& p = solver_->particles();
-  s.set_time(solver_->time());
-  s.set_stable_dt(solver_->stable_dt());
-  s.set_substeps(last_substeps_);
-  s.set_compute_seconds(last_compute_s_);
+  state_head(s, solver_->time(), solver_->stable_dt());
   wire::ParticleState& ps = *s.mutable_particles();
   sent_.clear();
   double vmax2 = 0, rmax = 0;
@@ -95,21 +88,15 @@ void SphParticipant::read_forces(const wire::Advance& a) {
 }
 
 int SphParticipant::advance_to(double t_end) {
-  const auto t0 = Clock::now();
-  last_substeps_ = solver_->advance_to(t_end);
-  last_compute_s_ = std::chrono::duration<double>(Clock::now() - t0).count();
-  compute_s_ += last_compute_s_;
+  const int steps = timed([&] { return solver_->advance_to(t_end); });
   const double pmax = solver_->max_pressure();
   if (pmax > peak_pressure_) {
     peak_pressure_ = pmax;
     peak_pressure_time_ = solver_->time();
   }
   // Snapshot at the first window end at or after each output time.
-  if (solver_->time() >= next_output_ * (1 - 1e-12)) {
-    write_snapshot();
-    while (next_output_ <= solver_->time() * (1 + 1e-12)) next_output_ += output_interval_;
-  }
-  return last_substeps_;
+  if (snapshot_due(solver_->time())) write_snapshot();
+  return steps;
 }
 
 void SphParticipant::write_snapshot() {
@@ -131,19 +118,13 @@ void SphParticipant::write_snapshot() {
 }
 
 std::string SphParticipant::finish(bool ok, const std::string& why) {
-  protocol::output::RunSummary s;
-  s.set("program", "sph_solver");
-  s.set("name", name_);
-  s.set("case", case_title_);
-  s.set("ok", ok);
-  s.set("reason", why);
+  protocol::output::RunSummary s = summary_head(ok, why);
   if (solver_) {
     write_snapshot();
     const Eigen::Vector3d m = solver_->momentum();
     s.set("particles", static_cast<long long>(solver_->particles().size()));
     s.set("steps", solver_->steps());
     s.set("time_reached", solver_->time());
-    s.set("compute_seconds", compute_s_);
     s.set("snapshots", static_cast<long long>(series_->count()));
     auto& r = s.object("results");
     r.set("momentum_initial", std::vector<double>{momentum0_.x(), momentum0_.y(), momentum0_.z()});
@@ -154,9 +135,7 @@ std::string SphParticipant::finish(bool ok, const std::string& why) {
     r.set("peak_pressure", peak_pressure_);
     r.set("peak_pressure_time", peak_pressure_time_);
   }
-  s.write(out_dir_ + "/" + name_ + "_summary.json");
-  std::cout << s.to_string() << "\n";
-  return s.to_string();
+  return publish(s);
 }
 
 }  // namespace awj::sph

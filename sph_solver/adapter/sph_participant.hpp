@@ -9,17 +9,16 @@
 #include <Eigen/Core>
 
 #include "protocol/output/snapshot_series.hpp"
-#include "protocol/participant_loop.hpp"
+#include "protocol/solver_participant.hpp"
 #include "sph_solver/solver.hpp"
 
 namespace awj::sph {
 
-class SphParticipant : public protocol::Participant {
+class SphParticipant : public protocol::SolverParticipant {
  public:
   SphParticipant(std::string name, std::string out_dir);
 
   wire::Role role() const override { return wire::PARTICLES; }
-  std::string name() const override { return name_; }
   std::vector<std::string> capabilities() const override { return {"subcycling"}; }
   void configure(const wire::Welcome& welcome) override;
   void write_state(wire::State& state, const wire::Box& region) override;
@@ -30,13 +29,9 @@ class SphParticipant : public protocol::Participant {
  private:
   void write_snapshot();
 
-  std::string name_, out_dir_, case_title_;
-  double output_interval_ = 0, next_output_ = 0;
   std::unique_ptr<Solver> solver_;
   std::unique_ptr<protocol::output::SnapshotSeries> series_;
   std::vector<int> sent_;  // particle index of each entry of the last State
-  int last_substeps_ = 0;
-  double last_compute_s_ = 0, compute_s_ = 0;
   double peak_pressure_ = 0, peak_pressure_time_ = 0;
   double last_snapshot_time_ = -1;
   Eigen::Vector3d momentum0_ = Eigen::Vector3d::Zero();
