@@ -49,18 +49,21 @@ fi
 connect=${endpoint/\/\/0.0.0.0:/\/\/127.0.0.1:}
 connect=${connect/\/\/\*:/\/\/127.0.0.1:}
 
-# Two solvers share the cores.
-if [[ -z ${OMP_NUM_THREADS:-} ]]; then
-  cores=$(nproc 2>/dev/null || echo 2)
-  [[ $kind == coupled ]] && cores=$((cores / 2))
-  export OMP_NUM_THREADS=$((cores > 0 ? cores : 1))
-fi
+# Threads: the coupler computes contact while both solvers wait, so it may use
+# every core; the SPH solver (the heavier) too; the FEM solver half of them.
+# Idle OpenMP threads sleep (PASSIVE) so that they leave the cores to the others.
+# SPH_THREADS, FEM_THREADS, COUPLER_THREADS override.
+cores=$(nproc 2>/dev/null || echo 2)
+half=$((cores / 2 > 0 ? cores / 2 : 1))
+declare -A threads=([coupler]=${COUPLER_THREADS:-$cores} [sph_solver]=${SPH_THREADS:-$cores}
+                    [fem_solver]=${FEM_THREADS:-$([[ $kind == coupled ]] && echo $half || echo $cores)})
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 
 names=() pids=()
 start() {  # start NAME ARGS...
   local n=$1; shift
   if [[ -n $only && ",$only," != *",$n,"* ]]; then return; fi
-  "$bin/$n" "$@" >"$out/$n.log" 2>&1 &
+  OMP_NUM_THREADS=${threads[$n]} "$bin/$n" "$@" >"$out/$n.log" 2>&1 &
   names+=("$n"); pids+=($!)
 }
 stop_all() {

@@ -66,11 +66,18 @@ int run_participant(Participant& p, const ParticipantOptions& options) {
 
   wire::Box region = welcome.region();
   try {
+    // The participant's own work on a window: forces in, advance, output, state out.
+    bool first = true;
+    auto busy_since = std::chrono::steady_clock::now();
     while (true) {
       wire::Envelope out;
       p.write_state(*out.mutable_state(), region);
+      out.mutable_state()->set_compute_seconds(
+          first ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_since).count());
+      first = false;
       channel.send(out, options.silence_timeout);
       wire::Envelope in = channel.receive(options.silence_timeout);
+      busy_since = std::chrono::steady_clock::now();
       if (in.has_advance()) {
         p.read_forces(in.advance());
         region = in.advance().region();

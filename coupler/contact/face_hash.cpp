@@ -7,13 +7,33 @@
 #include <cmath>
 #include <utility>
 
+#include <Eigen/Geometry>
+
 namespace awj::coupler {
 namespace {
 
 // Keeps every grid dimension below 2^21 so a cell key packs into 63 bits.
 constexpr std::int64_t kMaxCellsPerAxis = std::int64_t{1} << 20;
 
+Eigen::Vector3d corner(const SurfaceInterface& s, int node) { return {s.x[node], s.y[node], s.z[node]}; }
+
 }  // namespace
+
+Eigen::Vector3d FaceHash::face_normal_spread(const SurfaceInterface& surface, std::size_t f) {
+  const auto& q = surface.faces[f];
+  const Eigen::Vector3d c[4] = {corner(surface, q[0]), corner(surface, q[1]), corner(surface, q[2]),
+                                corner(surface, q[3])};
+  const Eigen::Vector3d n0 = (c[2] - c[0]).cross(c[3] - c[1]).normalized();
+  // The normal at each corner, from its two edges; their largest deviation from
+  // the centre normal bounds how far the normal turns over the face.
+  double turn = 0.0;
+  for (int a = 0; a < 4; ++a) {
+    const Eigen::Vector3d n = (c[(a + 1) % 4] - c[a]).cross(c[(a + 3) % 4] - c[a]);
+    const double length = n.norm();
+    turn = std::max(turn, length > 0.0 ? (n / length - n0).norm() : 2.0);
+  }
+  return (n0.cwiseAbs().array() + turn).min(1.0).matrix();
+}
 
 double FaceHash::inflation(double face_extent, double max_particle_radius) {
   return std::max(max_particle_radius, 0.5 * face_extent) + 0.05 * face_extent;
@@ -39,9 +59,14 @@ void FaceHash::build(const SurfaceInterface& surface, double max_particle_radius
       hi = hi.cwiseMax(x);
     }
     const double extent = (hi - lo).maxCoeff();
-    const double pad = inflation(extent, max_particle_radius);
-    lo.array() -= pad;
-    hi.array() += pad;
+    // Accepted contacts lie within `depth` of the face along its normal and
+    // (up to the inside tolerance) over its footprint: pad each axis by the
+    // depth times that axis's share of the normal, widened by how much the
+    // normal turns across a warped face.
+    const double depth = inflation(extent, max_particle_radius);
+    const Eigen::Vector3d pad = depth * face_normal_spread(surface, f) + Eigen::Vector3d::Constant(1e-3 * extent);
+    lo -= pad;
+    hi += pad;
     box_min_x_[f] = lo.x(), box_min_y_[f] = lo.y(), box_min_z_[f] = lo.z();
     box_max_x_[f] = hi.x(), box_max_y_[f] = hi.y(), box_max_z_[f] = hi.z();
     face_extent_[f] = extent;

@@ -35,6 +35,8 @@ class FaceHash {
   // deepest accepted penetration max(r, extent/2) plus room for the
   // parametric inside tolerance and round-off.
   static double inflation(double face_extent, double max_particle_radius);
+  // Per axis, the largest |n_axis| the face's unit normal takes anywhere on it (<= 1).
+  static Eigen::Vector3d face_normal_spread(const SurfaceInterface& surface, std::size_t face);
 
  private:
   struct CellEntry {

@@ -39,7 +39,7 @@ std::chrono::milliseconds ms(double seconds) {
 const std::vector<std::string> kHistoryColumns = {
     "time", "window", "sph_substeps", "fem_substeps", "force_x", "force_y", "force_z",
     "normal_force_sum", "penalty_energy", "contact_work", "active_pairs", "particles_sent", "nodes_sent",
-    "sph_compute_s", "fem_compute_s", "contact_compute_s", "window_wall_s"};
+    "sph_compute_s", "fem_compute_s", "contact_compute_s", "coupler_work_s", "window_wall_s"};
 
 }  // namespace
 
@@ -323,6 +323,7 @@ void CouplingServer::run_window() {
     abort_run(l.what());
   }
 
+  const double coupler_work = seconds_since(wall0);  // conversion, window, contact, encoding, sends
   for (int i = 0; i < 3; ++i) impulse_[i] += total[i] * dt;
   contact_work_ += work;
   peak_normal_force_ = std::max(peak_normal_force_, r ? r->normal_force_sum : 0.0);
@@ -337,11 +338,12 @@ void CouplingServer::run_window() {
                         r ? r->normal_force_sum : 0.0, r ? r->penalty_energy : 0.0, contact_work_,
                         r ? double(r->active_pairs) : 0.0, double(particles_.size()), double(surface_.node_count()),
                         sph ? sph->state.compute_seconds() : 0.0, fem ? fem->state.compute_seconds() : 0.0,
-                        contact_s, seconds_since(wall0)};
+                        contact_s, coupler_work, seconds_since(wall0)};
   history_.append(row);
   compute_seconds_[0] += row[13];
   compute_seconds_[1] += row[14];
-  loop_seconds_ += row[16];
+  coupler_seconds_ += row[16];
+  loop_seconds_ += row[17];
   if (time_ >= next_flush_) {
     history_.flush();
     next_flush_ += case_.output_interval();
@@ -415,6 +417,7 @@ void CouplingServer::write_summary(bool ok, const std::string& why) const {
   t.set("sph_compute_seconds", compute_seconds_[0]);
   t.set("fem_compute_seconds", compute_seconds_[1]);
   t.set("contact_seconds", contact_seconds_);
+  t.set("coupler_work_seconds", coupler_seconds_);
   const double slowest = std::max(compute_seconds_[0], compute_seconds_[1]);
   t.set("coupling_overhead", loop_seconds_ > 0 ? 1 - slowest / loop_seconds_ : 0.0);
   t.set("seconds_per_window", windows_ ? loop_seconds_ / windows_ : 0.0);

@@ -76,6 +76,7 @@ class CouplingServer {
   double peak_normal_force_ = 0;
   double contact_seconds_ = 0;
   double compute_seconds_[2] = {0, 0};  // sph, fem: sum of the compute times they report
+  double coupler_seconds_ = 0;          // the coupler's own work per window, contact included
   double loop_seconds_ = 0;             // wall time of the window loop
   std::chrono::steady_clock::time_point started_, last_progress_;
 };
