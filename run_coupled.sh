@@ -6,7 +6,7 @@
 # --bind overrides the case's coupling.endpoint, e.g. tcp://0.0.0.0:5555 so that
 # a solver started by hand elsewhere (sph_solver --connect tcp://HOST:5555) can join;
 # --only coupler,fem_solver starts only those here and waits for the others.
-# Exit code: 0 done, 2 case refused, 1 any other failure.
+# Exit code: 0 done, 2 case refused, 1 any other failure or an interrupt.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
@@ -78,7 +78,7 @@ stop_all() {
   for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
   wait 2>/dev/null
 }
-trap 'echo; echo "run_coupled.sh: interrupted, stopping all" >&2; stop_all; exit 130' INT TERM
+trap 'echo; echo "run_coupled.sh: interrupted, stopping all" >&2; stop_all; exit 1' INT TERM
 
 rm -f "$out/progress.txt"
 start coupler --case "$case_file" --bind "$endpoint" --out "$out" --quiet
@@ -142,6 +142,7 @@ if [[ -n $failed ]]; then
   exit 1
 fi
 [[ -f $out/progress.txt ]] && cat "$out/progress.txt" >&2
+[[ -f $out/coupler_summary.json ]] && cat "$out/coupler_summary.json"
 for n in coupler sph_solver fem_solver; do
   [[ -f $out/${n}_summary.json ]] && echo "run_coupled.sh: summary in $out/${n}_summary.json" >&2
 done
