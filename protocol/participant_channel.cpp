@@ -20,15 +20,71 @@ ParticipantChannel::ParticipantChannel(const std::string& endpoint, const std::s
 ParticipantChannel::~ParticipantChannel() = default;
 
 void ParticipantChannel::send(const wire::Envelope& e, std::chrono::milliseconds timeout) {
-  socket_.set(zmq::sockopt::sndtimeo, static_cast<int>(timeout.count()));
+  // Wait for room to send while watching for the coupler's Error and for the
+  // connection to drop: with ZMQ_IMMEDIATE a send to a coupler that is gone
+  // would otherwise block for the whole timeout.
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
   zmq::message_t m = encode(e);
-  if (!socket_.send(m, zmq::send_flags::none)) {
-    throw Timeout("no coupler at " + endpoint_ + " accepted a message within " +
-                  std::to_string(timeout.count() / 1000.0) + " s. Is the coupler running there?");
+  for (const auto& p : pending_) {
+    if (p.has_error()) {
+      throw PeerLost("the run was stopped: " + p.error().reason() + " (reported by " + p.error().origin() + ")");
+    }
+  }
+  if (lost_) throw PeerLost("lost the connection to the coupler at " + endpoint_);
+  while (true) {
+    zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLOUT | ZMQ_POLLIN, 0},
+                               {monitor_.socket().handle(), 0, ZMQ_POLLIN, 0}};
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      throw Timeout("no coupler at " + endpoint_ + " accepted a message within " +
+                    std::to_string(timeout.count() / 1000.0) + " s. Is the coupler running there?");
+    }
+    zmq::poll(items, 2, left);
+    if (items[0].revents & ZMQ_POLLIN) {
+      zmq::message_t in;
+      (void)socket_.recv(in);
+      wire::Envelope got = decode(in);
+      if (got.has_error()) {
+        throw PeerLost("the run was stopped: " + got.error().reason() + " (reported by " + got.error().origin() + ")");
+      }
+      pending_.push_back(std::move(got));
+    }
+    if (items[0].revents & ZMQ_POLLOUT) {
+      if (socket_.send(m, zmq::send_flags::dontwait)) return;
+    }
+    if (items[1].revents & ZMQ_POLLIN) {
+      check_monitor();
+      if (lost_) return send(e, timeout);  // reports what the coupler said last
+    }
+  }
+}
+
+void ParticipantChannel::check_monitor() {
+  while (auto ev = monitor_.read()) {
+    if (ev->event == ZMQ_EVENT_CONNECTED) connected_ = true;
+    if (ev->event == ZMQ_EVENT_DISCONNECTED && connected_) {
+      // The coupler's last words (an Error naming the cause, or Stop) may
+      // still be on their way into our queue: give them a moment.
+      zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
+      if (zmq::poll(&item, 1, std::chrono::milliseconds(300)) > 0 && (item.revents & ZMQ_POLLIN)) {
+        zmq::message_t in;
+        (void)socket_.recv(in);
+        pending_.push_back(decode(in));
+        lost_ = true;
+        return;
+      }
+      throw PeerLost("lost the connection to the coupler at " + endpoint_);
+    }
   }
 }
 
 wire::Envelope ParticipantChannel::receive(std::chrono::milliseconds timeout) {
+  if (!pending_.empty()) {
+    wire::Envelope e = std::move(pending_.front());
+    pending_.pop_front();
+    return e;
+  }
+  if (lost_) throw PeerLost("lost the connection to the coupler at " + endpoint_);
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (true) {
     zmq::pollitem_t items[] = {{socket_.handle(), 0, ZMQ_POLLIN, 0}, {monitor_.socket().handle(), 0, ZMQ_POLLIN, 0}};
@@ -44,12 +100,8 @@ wire::Envelope ParticipantChannel::receive(std::chrono::milliseconds timeout) {
       return decode(m);
     }
     if (items[1].revents & ZMQ_POLLIN) {
-      while (auto ev = monitor_.read()) {
-        if (ev->event == ZMQ_EVENT_CONNECTED) connected_ = true;
-        if (ev->event == ZMQ_EVENT_DISCONNECTED && connected_) {
-          throw PeerLost("lost the connection to the coupler at " + endpoint_);
-        }
-      }
+      check_monitor();
+      if (!pending_.empty()) return receive(timeout);
     }
   }
 }

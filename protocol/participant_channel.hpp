@@ -1,6 +1,7 @@
 #pragma once
 // The solver's end of the transport: a DEALER connected to the coupler's ROUTER.
 #include <chrono>
+#include <deque>
 #include <string>
 
 #include "protocol/channel.hpp"
@@ -13,7 +14,8 @@ class ParticipantChannel {
   ParticipantChannel(const std::string& endpoint, const std::string& name, const ChannelOptions& options);
   ~ParticipantChannel();
 
-  /// Sends one message; throws Timeout when the coupler is not there within `timeout`.
+  /// Sends one message; throws Timeout when the coupler is not there within
+  /// `timeout`, PeerLost when its connection drops or it reports an Error meanwhile.
   void send(const wire::Envelope& e, std::chrono::milliseconds timeout);
   /// Waits for the next message; throws Timeout, or PeerLost when the coupler's connection drops.
   wire::Envelope receive(std::chrono::milliseconds timeout);
@@ -26,6 +28,10 @@ class ParticipantChannel {
   zmq::socket_t socket_;
   ConnectionMonitor monitor_;
   bool connected_ = false;
+  std::deque<wire::Envelope> pending_;  // arrived while we waited to send, or just before a disconnect
+  bool lost_ = false;                   // the coupler's connection closed
+
+  void check_monitor();
 };
 
 }  // namespace awj::protocol

@@ -80,11 +80,25 @@ void CouplingServer::abort_run(const std::string& reason) {
   wire::Envelope e;
   e.mutable_error()->set_origin("coupler");
   e.mutable_error()->set_reason(reason);
+  std::vector<std::string> told;
   for (const auto& p : peers_) {
     try {
       channel_->send(p.id, e);
+      told.push_back(p.id);
     } catch (const std::exception&) {
       // That peer is the one that is gone.
+    }
+  }
+  // Stay until those told have hung up (or 2 s): a connection closed under a
+  // message can lose it, and the participants must learn why the run ended.
+  const auto deadline = Clock::now() + std::chrono::seconds(2);
+  while (!told.empty() && Clock::now() < deadline) {
+    try {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      auto got = channel_->receive(std::max(left, std::chrono::milliseconds(1)));
+      if (auto* d = std::get_if<protocol::Disconnected>(&got)) std::erase(told, d->peer);
+    } catch (const std::exception&) {
+      break;
     }
   }
   throw RunAborted{reason};
@@ -316,11 +330,13 @@ void CouplingServer::run_window() {
     work *= dt;
   }
   // Both participants advance concurrently under these forces.
-  try {
-    if (sph) channel_->send(sph->id, to_sph);
-    if (fem) channel_->send(fem->id, to_fem);
-  } catch (const protocol::PeerLost& l) {
-    abort_run(l.what());
+  for (auto [peer, message] : {std::pair{sph, &to_sph}, std::pair{fem, &to_fem}}) {
+    if (!peer) continue;
+    try {
+      channel_->send(peer->id, *message);
+    } catch (const protocol::PeerLost& l) {
+      abort_run("lost participant " + describe(*peer) + ": its connection closed (" + l.what() + ")");
+    }
   }
 
   const double coupler_work = seconds_since(wall0);  // conversion, window, contact, encoding, sends

@@ -1,7 +1,11 @@
-# Unit tests of the coupler's contact library.
+# Unit tests of the coupler: its contact library and its wire boundary.
 add_executable(coupler_tests
   test_bilinear_quad.cpp
   test_penalty_contact.cpp
   test_face_hash.cpp)
 target_link_libraries(coupler_tests PRIVATE coupler_contact GTest::gtest_main)
 gtest_discover_tests(coupler_tests)
+
+add_executable(coupler_server_tests interface_from_wire_test.cpp)
+target_link_libraries(coupler_server_tests PRIVATE coupler_server GTest::gtest_main)
+gtest_discover_tests(coupler_server_tests)

@@ -1,0 +1,80 @@
+// The coupler's boundary: what a participant sends is checked against
+// protocol v1 (docs/protocol.md, "Roles") and converted without reordering.
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "coupler/server/interface_from_wire.hpp"
+
+namespace awj::coupler {
+namespace {
+
+wire::SurfaceState one_quad(unsigned revision, bool with_faces) {
+  wire::SurfaceState s;
+  const double xy[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (int a = 0; a < 4; ++a) {
+    s.add_node_id(10 + a);
+    for (double v : {xy[a][0], xy[a][1], 0.0}) s.add_position(v);
+    for (int k = 0; k < 3; ++k) s.add_velocity(0);
+    s.add_mass(1);
+  }
+  s.set_face_revision(revision);
+  if (with_faces) for (int id : {10, 11, 12, 13}) s.add_face_node(id);
+  return s;
+}
+
+std::string violation(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ProtocolViolation& v) {
+    return v.what();
+  }
+  return "";
+}
+
+TEST(InterfaceFromWire, FacesAreMappedFromNodeIdsToLocalIndices) {
+  SurfaceFromWire conv;
+  SurfaceInterface out;
+  conv.update(one_quad(0, true), out);
+  ASSERT_EQ(out.faces.size(), 1u);
+  EXPECT_EQ(out.faces[0], (std::array<int, 4>{0, 1, 2, 3}));
+  // Same revision, no faces resent: the faces are kept.
+  conv.update(one_quad(0, false), out);
+  EXPECT_EQ(out.faces.size(), 1u);
+}
+
+TEST(InterfaceFromWire, NewRevisionWithoutFacesIsAViolation) {
+  SurfaceFromWire conv;
+  SurfaceInterface out;
+  conv.update(one_quad(0, true), out);
+  EXPECT_NE(violation([&] { conv.update(one_quad(1, false), out); }).find("is new but the State carries no face_node"),
+            std::string::npos);
+}
+
+TEST(InterfaceFromWire, FaceNamingAnUnsentNodeIsAViolation) {
+  SurfaceFromWire conv;
+  SurfaceInterface out;
+  wire::SurfaceState s = one_quad(0, true);
+  s.set_face_node(3, 99);
+  EXPECT_NE(violation([&] { conv.update(s, out); }).find("names node id 99 that the State does not send"),
+            std::string::npos);
+}
+
+TEST(InterfaceFromWire, ParticleArraysOfTheWrongLengthAreAViolation) {
+  wire::ParticleState p;
+  p.add_id(1);
+  p.add_position(0);
+  ParticleInterface out;
+  EXPECT_NE(violation([&] { particles_from_wire(p, out); }).find("particles.position has 1 values; expected 3"),
+            std::string::npos);
+}
+
+TEST(InterfaceFromWire, ForcesKeepTheOrderOfTheState) {
+  wire::Advance a;
+  forces_to_wire({1, 4}, {2, 5}, {3, 6}, a);
+  ASSERT_EQ(a.force_size(), 6);
+  for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(a.force(i), i + 1);
+}
+
+}  // namespace
+}  // namespace awj::coupler
