@@ -247,8 +247,8 @@ void CouplingServer::run_window() {
   const auto wall0 = Clock::now();
   Peer* sph = find(wire::PARTICLES);
   Peer* fem = find(wire::SURFACE);
-  particles_ = ParticleInterface{};
   try {
+    // Buffers keep their capacity from window to window.
     if (sph) particles_from_wire(sph->state.particles(), particles_);
     if (fem) surface_from_wire_.update(fem->state.surface(), surface_);
   } catch (const ProtocolViolation& v) {
