@@ -10,6 +10,7 @@
 
 #include "protocol/output/atomic_file.hpp"
 #include "protocol/output/run_summary.hpp"
+#include "protocol/region.hpp"
 
 namespace awj::coupler {
 namespace {
@@ -294,18 +295,12 @@ void CouplingServer::run_window() {
     } else {
       a.mutable_force()->Resize(3 * static_cast<int>(particles_.size()), 0.0);
     }
-    wire::Box& b = *a.mutable_region();
-    if (fem && surface_.node_count() > 0) {
-      // Particles that can reach the surface before the next window ends.
-      const double margin = 2 * r_max + 3 * in.closing_speed * dt;
-      auto [xl, xh] = std::minmax_element(surface_.x.begin(), surface_.x.end());
-      auto [yl, yh] = std::minmax_element(surface_.y.begin(), surface_.y.end());
-      auto [zl, zh] = std::minmax_element(surface_.z.begin(), surface_.z.end());
-      b.set_lo_x(*xl - margin); b.set_hi_x(*xh + margin);
-      b.set_lo_y(*yl - margin); b.set_hi_y(*yh + margin);
-      b.set_lo_z(*zl - margin); b.set_hi_z(*zh + margin);
+    // Particles that can reach the surface before the next window ends.
+    const double margin = 2 * r_max + 3 * in.closing_speed * dt;
+    if (fem && fem->state.surface().has_bounds()) {
+      *a.mutable_region() = protocol::grown(fem->state.surface().bounds(), margin);
     } else {
-      b.set_lo_x(1); b.set_hi_x(-1);  // empty: no surface to touch
+      *a.mutable_region() = protocol::bounding_box(surface_.x, surface_.y, surface_.z, margin);
     }
   }
   if (fem) {
@@ -318,6 +313,10 @@ void CouplingServer::run_window() {
     } else {
       a.mutable_force()->Resize(3 * static_cast<int>(surface_.node_count()), 0.0);
     }
+    // Surface nodes near the particles; a face is whole when any of its nodes
+    // is inside, so the region must reach one face extent further.
+    const double margin = 2 * r_max + 3 * in.closing_speed * dt + surface_from_wire_.max_face_extent();
+    *a.mutable_region() = protocol::bounding_box(particles_.x, particles_.y, particles_.z, margin);
   }
   if (r) {
     for (int i = 0; i < 3; ++i) total[i] = r->total_force_on_surface[i];

@@ -1,5 +1,7 @@
 #include "coupler/server/interface_from_wire.hpp"
 
+#include <algorithm>
+
 namespace awj::coupler {
 namespace {
 
@@ -46,9 +48,8 @@ void SurfaceFromWire::update(const wire::SurfaceState& s, SurfaceInterface& out)
   split3(s.velocity(), out.vx, out.vy, out.vz);
   out.mass.assign(s.mass().begin(), s.mass().end());
 
-  const bool new_revision = !have_revision_ || s.face_revision() != revision_;
-  if (new_revision) {
-    if (s.face_node_size() == 0 && n > 0) {
+  if (!have_revision_ || s.face_revision() != revision_) {
+    if (s.face_node_size() == 0) {
       throw ProtocolViolation("surface face_revision " + std::to_string(s.face_revision()) +
                               " is new but the State carries no face_node list");
     }
@@ -60,24 +61,41 @@ void SurfaceFromWire::update(const wire::SurfaceState& s, SurfaceInterface& out)
     revision_ = s.face_revision();
     have_revision_ = true;
   }
-  const bool same_nodes = node_ids_.size() == n && std::equal(node_ids_.begin(), node_ids_.end(), s.node_id().begin());
-  if (new_revision || !same_nodes) {
-    node_ids_.assign(s.node_id().begin(), s.node_id().end());
+  // Local index of each node id of this State: a dense table while the ids
+  // are small (the usual case: the solver's node numbers), a hash map otherwise.
+  long long max_id = -1;
+  for (long long id : s.node_id()) {
+    if (id < 0) throw ProtocolViolation("surface.node_id " + std::to_string(id) + " is negative");
+    max_id = std::max(max_id, id);
+  }
+  const bool dense = max_id < static_cast<long long>(16 * (n + face_node_ids_.size()) + 1024);
+  if (dense) {
+    dense_.assign(static_cast<std::size_t>(max_id + 1), -1);
+    for (std::size_t i = 0; i < n; ++i) dense_[s.node_id(i)] = static_cast<int>(i);
+  } else {
     local_.clear();
     local_.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) local_.emplace(node_ids_[i], static_cast<int>(i));
-    out.faces.resize(face_node_ids_.size() / 4);
-    for (std::size_t f = 0; f < out.faces.size(); ++f) {
-      for (int a = 0; a < 4; ++a) {
-        auto it = local_.find(face_node_ids_[4 * f + a]);
-        if (it == local_.end()) {
-          throw ProtocolViolation("surface face " + std::to_string(f) + " names node id " +
-                                  std::to_string(face_node_ids_[4 * f + a]) +
-                                  " that the State does not send; send every node its faces use");
-        }
-        out.faces[f][a] = it->second;
-      }
+    for (std::size_t i = 0; i < n; ++i) local_.emplace(s.node_id(i), static_cast<int>(i));
+  }
+  auto local = [&](long long id) -> int {
+    if (dense) return id <= max_id && id >= 0 ? dense_[id] : -1;
+    auto it = local_.find(id);
+    return it == local_.end() ? -1 : it->second;
+  };
+  // Faces with a node outside this State's region are out of reach this window.
+  out.faces.clear();
+  for (std::size_t f = 0; 4 * f < face_node_ids_.size(); ++f) {
+    std::array<int, 4> q;
+    bool whole = true;
+    for (int a = 0; a < 4 && whole; ++a) whole = (q[a] = local(face_node_ids_[4 * f + a])) >= 0;
+    if (!whole) continue;
+    out.faces.push_back(q);
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int a : q) {
+      const double x[3] = {out.x[a], out.y[a], out.z[a]};
+      for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
     }
+    max_face_extent_ = std::max({max_face_extent_, hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   }
 }
 

@@ -19,18 +19,23 @@ class ProtocolViolation : public std::runtime_error {
 
 void particles_from_wire(const wire::ParticleState& s, ParticleInterface& out);
 
-/// Keeps the surface's faces, in local node indices, from one revision to the next.
+/// Keeps the surface's faces (node ids) from one revision to the next and
+/// gives the contact, each window, the faces whose four nodes the State sent,
+/// in local node indices.
 class SurfaceFromWire {
  public:
   void update(const wire::SurfaceState& s, SurfaceInterface& out);
   bool has_faces() const { return have_revision_; }
+  /// Largest bounding-box extent of any face seen so far, m.
+  double max_face_extent() const { return max_face_extent_; }
 
  private:
   bool have_revision_ = false;
   unsigned long long revision_ = 0;
   std::vector<long long> face_node_ids_;
-  std::vector<long long> node_ids_;  // the node ids the local indices were built for
-  std::unordered_map<long long, int> local_;
+  std::vector<int> dense_;                    // node id -> local index, small ids
+  std::unordered_map<long long, int> local_;  // the same for large ids
+  double max_face_extent_ = 0;
 };
 
 /// Writes 3 forces per entry into an Advance message.

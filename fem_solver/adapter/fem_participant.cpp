@@ -8,6 +8,7 @@
 
 #include "fem_solver/adapter/config_from_case.hpp"
 #include "protocol/output/run_summary.hpp"
+#include "protocol/region.hpp"
 
 namespace awj::fem {
 FemParticipant::FemParticipant(std::string name, std::string out_dir)
@@ -28,25 +29,43 @@ void FemParticipant::configure(const wire::Welcome& w) {
   write_snapshot();
 }
 
-void FemParticipant::write_state(wire::State& s, const wire::Box& /*region*/) {
+void FemParticipant::write_state(wire::State& s, const wire::Box& region) {
   const Nodes& n = solver_->nodes();
   state_head(s, solver_->time(), solver_->stable_dt());
   wire::SurfaceState& ss = *s.mutable_surface();
-  const std::vector<int>& nodes = solver_->surface_nodes();
-  const int k = static_cast<int>(nodes.size());
+  // Nodes in the region, and every node of each face that has one there, so
+  // that the coupler gets whole faces.
+  const std::vector<int>& surface = solver_->surface_nodes();
+  in_region_.assign(n.size(), 0);
+  for (const auto& f : solver_->surface_faces()) {
+    bool touched = false;
+    for (int a : f) touched = touched || protocol::in_region(region, n.x[a], n.y[a], n.z[a]);
+    if (touched) for (int a : f) in_region_[a] = 1;
+  }
+  sent_.clear();
+  for (int i : surface) if (in_region_[i]) sent_.push_back(i);
+  const int k = static_cast<int>(sent_.size());
   ss.mutable_node_id()->Reserve(k);
   ss.mutable_position()->Reserve(3 * k);
   ss.mutable_velocity()->Reserve(3 * k);
   ss.mutable_mass()->Reserve(k);
-  double vmax2 = 0;
-  for (int i = 0; i < n.size(); ++i) vmax2 = std::max(vmax2, n.vx[i] * n.vx[i] + n.vy[i] * n.vy[i] + n.vz[i] * n.vz[i]);
-  ss.set_max_speed(std::sqrt(vmax2));
-  for (int i : nodes) {
+  for (int i : sent_) {
     ss.add_node_id(i);
     ss.add_position(n.x[i]); ss.add_position(n.y[i]); ss.add_position(n.z[i]);
     ss.add_velocity(n.vx[i]); ss.add_velocity(n.vy[i]); ss.add_velocity(n.vz[i]);
     ss.add_mass(n.mass[i]);
   }
+  double vmax2 = 0;
+  for (int i = 0; i < n.size(); ++i) vmax2 = std::max(vmax2, n.vx[i] * n.vx[i] + n.vy[i] * n.vy[i] + n.vz[i] * n.vz[i]);
+  ss.set_max_speed(std::sqrt(vmax2));
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int i : surface) {
+    const double x[3] = {n.x[i], n.y[i], n.z[i]};
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], x[d]), hi[d] = std::max(hi[d], x[d]);
+  }
+  wire::Box& b = *ss.mutable_bounds();
+  b.set_lo_x(lo[0]); b.set_lo_y(lo[1]); b.set_lo_z(lo[2]);
+  b.set_hi_x(hi[0]); b.set_hi_y(hi[1]); b.set_hi_z(hi[2]);
   ss.set_face_revision(static_cast<unsigned long long>(solver_->surface_revision()));
   if (solver_->surface_revision() != sent_revision_) {
     for (const auto& f : solver_->surface_faces()) for (int a : f) ss.add_face_node(a);
@@ -55,7 +74,7 @@ void FemParticipant::write_state(wire::State& s, const wire::Box& /*region*/) {
 }
 
 void FemParticipant::read_forces(const wire::Advance& a) {
-  const std::vector<int>& nodes = solver_->surface_nodes();
+  const std::vector<int>& nodes = sent_;
   if (a.force_size() != 3 * static_cast<int>(nodes.size())) {
     throw std::runtime_error("the coupler sent " + std::to_string(a.force_size()) + " force values for " +
                              std::to_string(nodes.size()) + " surface nodes; expected 3 per node");

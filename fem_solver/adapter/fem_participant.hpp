@@ -32,6 +32,8 @@ class FemParticipant : public protocol::SolverParticipant {
   std::unique_ptr<Solver> solver_;
   std::unique_ptr<protocol::output::SnapshotSeries> series_;
   long long sent_revision_ = -1;  // face revision last sent to the coupler
+  std::vector<int> sent_;          // node of each entry of the last State
+  std::vector<char> in_region_;    // per node, scratch of write_state
   double last_snapshot_time_ = -1;
   std::vector<double> peak_wall_force_;
   Eigen::Vector3d momentum0_ = Eigen::Vector3d::Zero();

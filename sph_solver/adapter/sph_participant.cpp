@@ -7,15 +7,12 @@
 #include <iostream>
 
 #include "protocol/output/run_summary.hpp"
+#include "protocol/region.hpp"
 #include "sph_solver/adapter/config_from_case.hpp"
 
 namespace awj::sph {
 namespace {
 
-bool in_box(const wire::Box& b, double x, double y, double z) {
-  if (b.unbounded()) return true;
-  return x >= b.lo_x() && x <= b.hi_x() && y >= b.lo_y() && y <= b.hi_y() && z >= b.lo_z() && z <= b.hi_z();
-}
 
 }  // namespace
 
@@ -55,7 +52,7 @@ void SphParticipant::write_state(wire::State& s, const wire::Box& region) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     vmax2 = std::max(vmax2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
     rmax = std::max(rmax, p.radius[i]);
-    if (in_box(region, p.x[i], p.y[i], p.z[i])) sent_.push_back(static_cast<int>(i));
+    if (protocol::in_region(region, p.x[i], p.y[i], p.z[i])) sent_.push_back(static_cast<int>(i));
   }
   ps.set_max_speed(std::sqrt(vmax2));
   ps.set_max_radius(rmax);

@@ -51,13 +51,20 @@ TEST(InterfaceFromWire, NewRevisionWithoutFacesIsAViolation) {
             std::string::npos);
 }
 
-TEST(InterfaceFromWire, FaceNamingAnUnsentNodeIsAViolation) {
+TEST(InterfaceFromWire, FacesWithANodeOutsideTheRegionAreLeftOutOfTheWindow) {
   SurfaceFromWire conv;
   SurfaceInterface out;
-  wire::SurfaceState s = one_quad(0, true);
-  s.set_face_node(3, 99);
-  EXPECT_NE(violation([&] { conv.update(s, out); }).find("names node id 99 that the State does not send"),
-            std::string::npos);
+  conv.update(one_quad(0, true), out);
+  ASSERT_EQ(out.faces.size(), 1u);
+  // The next State sends only three of the four nodes: no whole face is left.
+  wire::SurfaceState s = one_quad(0, false);
+  s.mutable_node_id()->RemoveLast();
+  for (int k = 0; k < 3; ++k) s.mutable_position()->RemoveLast(), s.mutable_velocity()->RemoveLast();
+  s.mutable_mass()->RemoveLast();
+  conv.update(s, out);
+  EXPECT_TRUE(out.faces.empty());
+  EXPECT_EQ(out.node_count(), 3u);
+  EXPECT_DOUBLE_EQ(conv.max_face_extent(), 1.0);
 }
 
 TEST(InterfaceFromWire, ParticleArraysOfTheWrongLengthAreAViolation) {
