@@ -25,7 +25,6 @@ void particles_from_wire(const wire::ParticleState& s, ParticleInterface& out);
 class SurfaceFromWire {
  public:
   void update(const wire::SurfaceState& s, SurfaceInterface& out);
-  bool has_faces() const { return have_revision_; }
   /// Largest bounding-box extent of any face seen so far, m.
   double max_face_extent() const { return max_face_extent_; }
 
