@@ -5,6 +5,7 @@ add_library(fem_physics STATIC
   hex8.cpp
   hourglass.cpp
   elastic_material.cpp
+  plastic_kinematic.cpp
   boundary.cpp
   surface.cpp
   solver.cpp

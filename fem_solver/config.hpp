@@ -7,11 +7,28 @@
 
 namespace awj::fem {
 
+// Optional elastic-plastic behaviour of the target: LS-DYNA *MAT_PLASTIC_KINEMATIC
+// (MAT_003; LS-DYNA Theory Manual, material 3; Krieg & Key 1976): J2 plasticity,
+// bilinear hardening, kinematic/isotropic mix beta, Cowper-Symonds rate scaling.
+// Defaults: AISI 1018, Wang et al. 2010, Table 3: yield 260 MPa; tangent
+// modulus from a bilinear fit through (yield strain, 260 MPa) and (failure
+// strain 0.33, tensile strength 350 MPa): E_tan = (350 - 260) MPa / (0.33 -
+// 260e6 / 210e9) = 90e6 / 0.32876 = 273.8 MPa.
+// `enabled == false` (default) keeps the material purely elastic.
+struct PlasticKinematic {
+  bool enabled = false;
+  double yield_stress = 260e6;     // sigma_0 (Pa), > 0
+  double tangent_modulus = 273.8e6;  // E_tan (Pa), 0 <= E_tan < young (0 = perfectly plastic)
+  double beta = 0;                 // hardening mix: 0 kinematic, 1 isotropic, in [0, 1]
+  double cs_c = 0, cs_p = 0;       // Cowper-Symonds C (1/s) and p: both 0 = off, both > 0 = on
+};
+
 // Isotropic linear elastic steel. Defaults: AISI 1018, Wang et al. 2010, Table 3.
 struct ElasticMaterial {
   double density = 7860;   // kg/m^3
   double young = 210e9;    // Pa
   double poisson = 0.284;  // -
+  PlasticKinematic plastic;  // off by default
 };
 
 // One axis of a structured box mesh. If `refined`, the cell size grows

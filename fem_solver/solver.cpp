@@ -10,6 +10,7 @@
 #include "fem_solver/hex8.hpp"
 #include "fem_solver/hourglass.hpp"
 #include "fem_solver/parallel.hpp"
+#include "fem_solver/plastic_kinematic.hpp"
 #include "fem_solver/surface.hpp"
 
 namespace awj::fem {
@@ -41,6 +42,7 @@ Solver::Solver(const Config& config) : Solver(config, build_box_mesh(config.mesh
 
 Solver::Solver(const Config& config, const Mesh& mesh) : config_(config) {
   validate(config.material, "material");
+  validate(config.material.plastic, config.material.young, "material.plastic");
   validate_controls(config);
   lame_ = lame_constants(config.material);
   wave_speed_ = p_wave_speed(config.material);
@@ -152,11 +154,13 @@ void Solver::compute_element_forces(double dt) {
   const double scale_over_c = config_.time_step_scale / wave_speed_;
   const LameConstants lame = lame_;
   const int count = num_elements();
+  const PlasticKinematic& plastic = config_.material.plastic;
+  const double hardening = plastic.enabled ? plastic_hardening_modulus(plastic, config_.material.young) : 0.0;
 
-  double internal_work = 0, hourglass_work = 0;
+  double internal_work = 0, hourglass_work = 0, plastic_work = 0;
   double smallest = std::numeric_limits<double>::infinity();
   int inverted = 0;
-#pragma omp parallel for reduction(+ : internal_work, hourglass_work, inverted) \
+#pragma omp parallel for reduction(+ : internal_work, hourglass_work, plastic_work, inverted) \
     reduction(min : smallest) schedule(static) if (count >= kMinParallelLoop)
   for (int e = 0; e < count; ++e) {
     HexVectors p, v, mid;
@@ -192,7 +196,38 @@ void Solver::compute_element_forces(double dt) {
 
     Stress s{state_.sxx[e], state_.syy[e], state_.szz[e],
              state_.sxy[e], state_.syz[e], state_.szx[e]};
-    internal_work += dt * volume_mid * jaumann_update(lame, L, dt, s);
+    if (!plastic.enabled) {
+      internal_work += dt * volume_mid * jaumann_update(lame, L, dt, s);
+    } else {
+      // Elastic trial (Jaumann) then radial return; stress power at the mid-step
+      // stress (sigma_old + sigma_new) / 2, as for the elastic material.
+      const Stress old = s;
+      jaumann_update(lame, L, dt, s);
+      PlasticHistory history;
+      history.alpha[0] = state_.bxx[e];
+      history.alpha[1] = state_.byy[e];
+      history.alpha[2] = state_.bzz[e];
+      history.alpha[3] = state_.bxy[e];
+      history.alpha[4] = state_.byz[e];
+      history.alpha[5] = state_.bzx[e];
+      history.plastic_strain = state_.plastic_strain[e];
+      plastic_work +=
+          volume_mid * plastic_kinematic_return(plastic, lame.mu, hardening, L, dt, s, history);
+      state_.bxx[e] = history.alpha[0];
+      state_.byy[e] = history.alpha[1];
+      state_.bzz[e] = history.alpha[2];
+      state_.bxy[e] = history.alpha[3];
+      state_.byz[e] = history.alpha[4];
+      state_.bzx[e] = history.alpha[5];
+      state_.plastic_strain[e] = history.plastic_strain;
+      const double dxy = 0.5 * (L[0][1] + L[1][0]);
+      const double dyz = 0.5 * (L[1][2] + L[2][1]);
+      const double dzx = 0.5 * (L[2][0] + L[0][2]);
+      const double power =
+          0.5 * ((old.xx + s.xx) * L[0][0] + (old.yy + s.yy) * L[1][1] + (old.zz + s.zz) * L[2][2]) +
+          ((old.xy + s.xy) * dxy + (old.yz + s.yz) * dyz + (old.zx + s.zx) * dzx);
+      internal_work += dt * volume_mid * power;
+    }
     state_.sxx[e] = s.xx;
     state_.syy[e] = s.yy;
     state_.szz[e] = s.zz;
@@ -221,6 +256,7 @@ void Solver::compute_element_forces(double dt) {
   }
   internal_energy_ += internal_work;
   hourglass_energy_ += hourglass_work;
+  plastic_work_ += plastic_work;
   stable_dt_ = smallest;
   if (inverted > 0)
     throw std::runtime_error("fem: " + std::to_string(inverted) +

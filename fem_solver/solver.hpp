@@ -55,13 +55,18 @@ class Solver {
   int surface_revision() const { return surface_revision_; }
   const std::vector<int>& surface_nodes() const { return surface_nodes_; }
 
-  // Per-element output fields: stress xx, yy, zz, xy, yz, zx and volume.
+  // Per-element output fields: stress xx, yy, zz, xy, yz, zx, volume and, with
+  // material.plastic enabled, back stress and effective plastic strain.
   const ElementState& element_state() const { return state_; }
 
   Eigen::Vector3d momentum() const;
   double kinetic_energy() const;
   double internal_energy() const { return internal_energy_; }
   double hourglass_energy() const { return hourglass_energy_; }
+  // Plastic work sum over steps and elements of V_mid sigma_new : d eps^p (J):
+  // the part of internal_energy() dissipated by MAT_PLASTIC_KINEMATIC plus the
+  // energy stored in the back stress. Zero while material.plastic is disabled.
+  double plastic_work() const { return plastic_work_; }
 
   // Force the wall exerted on the body during the last step (N).
   Eigen::Vector3d wall_force(int wall) const;
@@ -103,6 +108,7 @@ class Solver {
   double stable_dt_ = 0;
   double internal_energy_ = 0;
   double hourglass_energy_ = 0;
+  double plastic_work_ = 0;
 };
 
 }  // namespace awj::fem

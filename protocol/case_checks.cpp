@@ -209,6 +209,8 @@ void check_sph(const Checker& k, const Scope& s) {
   k.number(num, "cfl", {0, true, 1, false, ""}, 0.2);
   k.number(num, "alpha", between(0, 10), 1.0);
   k.number(num, "beta", between(0, 10), 2.0);
+  k.number(num, "density_diffusion", between(0, 1), 0.0);
+  k.number(num, "xsph", between(0, 1), 0.0);
 
   if (k.count(s, "jet") == 0) {
     k.fail(s.line, k.dotted(s, "jet"), "", "missing: the SPH part needs at least one 'jet { ... }'");
@@ -244,6 +246,22 @@ void check_fem(const Checker& k, const Scope& s) {
   k.number(m, "density", positive("kg/m^3"), 7860.0);
   k.number(m, "young", positive("Pa"), 210e9);
   k.number(m, "poisson", {-1, true, 0.5, true, ""}, 0.284);
+  if (k.has(s, "plastic")) {
+    const double young = m.msg->GetReflection()->GetDouble(*m.msg, k.field(m, "young"));
+    Scope pl = k.child(s, "plastic", false);
+    k.number(pl, "yield_stress", positive("Pa"), 260e6);
+    // Bilinear fit through the yield point (260 MPa at 260/210000 strain) and the
+    // tensile strength 350 MPa at the failure strain 0.33 (Wang et al. 2010,
+    // Table 3): 90 MPa / (0.33 - 0.00124) = 273.8 MPa.
+    k.number(pl, "tangent_modulus", {0, false, young, true, "Pa; below young"}, 273.8e6);
+    k.number(pl, "beta", between(0, 1), 0.0);
+    const double c = k.number(pl, "cowper_symonds_c", non_negative("1/s"), 0.0);
+    const double p = k.number(pl, "cowper_symonds_p", non_negative(""), 0.0);
+    if ((c > 0) != (p > 0)) {
+      k.fail(pl.line, pl.path + ".cowper_symonds_c, cowper_symonds_p", show(c) + ", " + show(p),
+             "give both (> 0) to scale the yield stress with the strain rate, or neither");
+    }
+  }
   Scope mesh = k.child(s, "mesh", true, "Add 'mesh { x { min: .. max: .. cells: .. } y { .. } z { .. } }'");
   for (const char* axis : {"x", "y", "z"}) check_axis(k, mesh, axis);
   for (int i = 0; i < k.count(s, "fixed"); ++i) {

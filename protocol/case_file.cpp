@@ -24,6 +24,19 @@ std::string allowed_fields(const std::string& type_name) {
   return out;
 }
 
+/// Lists the values an enum field of the case schema allows.
+std::string allowed_values(const std::string& field_name) {
+  const gp::FileDescriptor* file = cases::Case::descriptor()->file();
+  for (int i = 0; i < file->message_type_count(); ++i) {
+    const gp::FieldDescriptor* f = file->message_type(i)->FindFieldByName(field_name);
+    if (f == nullptr || f->enum_type() == nullptr) continue;
+    std::string out;
+    for (int v = 0; v < f->enum_type()->value_count(); ++v) out += (v ? ", " : "") + f->enum_type()->value(v)->name();
+    return out;
+  }
+  return "";
+}
+
 /// Turns the parser's words into our one-line message with file:line.
 class CaseErrorCollector : public gp::io::ErrorCollector {
  public:
@@ -38,6 +51,9 @@ class CaseErrorCollector : public gp::io::ErrorCollector {
       problem = "unknown field '" + m[2].str() + "' in " + m[1].str() +
                 ". Allowed fields there: " + allowed_fields(m[1].str()) +
                 ". Check the spelling against protocol/case.proto";
+    } else if (static const std::regex bad_enum(R"(Unknown enumeration value of \"(\w+)\" for field \"(\w+)\")");
+               std::regex_search(message, m, bad_enum)) {
+      problem = "unknown value '" + m[1].str() + "' for " + m[2].str() + ". Allowed: " + allowed_values(m[2].str());
     } else if (message.find("Expected") != std::string::npos) {
       problem = "wrong type or syntax: " + message +
                 ". Numbers are plain decimals (1e-3), strings are quoted, messages use { }";

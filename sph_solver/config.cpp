@@ -58,6 +58,12 @@ void validate_config(const Config& config) {
   require_non_negative("numerics.alpha", numerics.alpha);
   require_non_negative("numerics.beta", numerics.beta);
   require_positive("numerics.eta2", numerics.eta2);
+  if (numerics.kernel != Numerics::Kernel::CubicSpline && numerics.kernel != Numerics::Kernel::WendlandC2)
+    reject("numerics.kernel", static_cast<double>(static_cast<int>(numerics.kernel)), "must be CubicSpline or WendlandC2");
+  require_non_negative("numerics.delta", numerics.delta);
+  if (numerics.delta > 1.0) reject("numerics.delta", numerics.delta, "must be in [0, 1]");
+  require_non_negative("numerics.xsph", numerics.xsph);
+  if (numerics.xsph > 1.0) reject("numerics.xsph", numerics.xsph, "must be in [0, 1]");
 
   for (int k = 0; k < 3; ++k) require_finite("gravity[" + std::to_string(k) + "]", config.gravity[k]);
   for (std::size_t j = 0; j < config.jets.size(); ++j) validate_jet_column(config.jets[j], "jets[" + std::to_string(j) + "]");

@@ -29,11 +29,21 @@ struct FluidMaterial {
 };
 
 struct Numerics {
+  /// Smoothing kernel; both have support 2h (kernel.hpp).
+  enum class Kernel { CubicSpline, WendlandC2 };
+
   double h_over_spacing = 1.3; ///< smoothing length h = h_over_spacing * spacing
   double cfl = 0.2;            ///< Courant factor of the time step
   double alpha = 1.0;          ///< Monaghan artificial viscosity, linear term
   double beta = 2.0;           ///< Monaghan artificial viscosity, quadratic term
-  double eta2 = 0.01;          ///< singularity guard eta^2 in mu_ij
+  double eta2 = 0.01;          ///< singularity guard eta^2 in mu_ij (and in the delta-SPH term)
+  Kernel kernel = Kernel::CubicSpline;  ///< smoothing kernel
+  /// delta-SPH density diffusion (Molteni & Colagrossi 2009), in [0, 1];
+  /// 0 = off (default), typical 0.1.
+  double delta = 0.0;
+  /// XSPH drift correction epsilon (Monaghan 1989), in [0, 1]; 0 = off
+  /// (default), typical 0.5. Affects positions only, never v or momentum.
+  double xsph = 0.0;
 };
 
 /// A cylinder of water moving along its axis.

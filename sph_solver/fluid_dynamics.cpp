@@ -23,6 +23,74 @@ void update_pressure_and_sound_speed(Particles& particles, const MieGruneisenEos
 }
 
 void FluidDynamics::compute_rates(Particles& particles, const NeighbourGrid& grid) {
+  // The kernel choice is hoisted out of the pair loop: one instantiation each.
+  switch (numerics_.kernel) {
+    case Numerics::Kernel::WendlandC2: compute_rates_with<WendlandC2Kernel>(particles, grid); return;
+    case Numerics::Kernel::CubicSpline: break;
+  }
+  compute_rates_with<CubicSplineKernel>(particles, grid);
+}
+
+void FluidDynamics::compute_xsph_correction(const Particles& particles, const NeighbourGrid& grid) {
+  switch (numerics_.kernel) {
+    case Numerics::Kernel::WendlandC2: compute_xsph_with<WendlandC2Kernel>(particles, grid); return;
+    case Numerics::Kernel::CubicSpline: break;
+  }
+  compute_xsph_with<CubicSplineKernel>(particles, grid);
+}
+
+template <class KernelT>
+void FluidDynamics::compute_xsph_with(const Particles& particles, const NeighbourGrid& grid) {
+  const std::size_t n = particles.size();
+  const auto count = static_cast<std::ptrdiff_t>(n);
+  xsph_dvx_.resize(n);
+  xsph_dvy_.resize(n);
+  xsph_dvz_.resize(n);
+  double* dvx_out = xsph_dvx_.data();
+  double* dvy_out = xsph_dvy_.data();
+  double* dvz_out = xsph_dvz_.data();
+  const double eps = numerics_.xsph;
+  if (!(eps > 0.0)) {
+    std::fill(xsph_dvx_.begin(), xsph_dvx_.end(), 0.0);
+    std::fill(xsph_dvy_.begin(), xsph_dvy_.end(), 0.0);
+    std::fill(xsph_dvz_.begin(), xsph_dvz_.end(), 0.0);
+    return;
+  }
+  const double* vx = particles.vx.data();
+  const double* vy = particles.vy.data();
+  const double* vz = particles.vz.data();
+  const double* rho = particles.rho.data();
+  const double* mass = particles.mass.data();
+  const double* h = particles.h.data();
+  constexpr double support = KernelT::support_factor;
+  double h_max = 0.0;
+#pragma omp parallel for reduction(max : h_max)
+  for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
+  const double max_reach = support * h_max;
+
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const double vxi = vx[i], vyi = vy[i], vzi = vz[i], hi = h[i], rhoi = rho[i];
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    grid.for_each_within(i, max_reach, [&](std::uint32_t j, double, double, double, double r2) {
+      const double hij = 0.5 * (hi + h[j]);
+      const double reach = support * hij;
+      if (r2 >= reach * reach) return;
+      // m_j W_ij / rho_ij, Monaghan 1989 (XSPH), rho_ij arithmetic mean.
+      const double w = mass[j] * KernelT::value(std::sqrt(r2), hij) / (0.5 * (rhoi + rho[j]));
+      sx += w * (vx[j] - vxi);
+      sy += w * (vy[j] - vyi);
+      sz += w * (vz[j] - vzi);
+    });
+    dvx_out[i] = eps * sx;
+    dvy_out[i] = eps * sy;
+    dvz_out[i] = eps * sz;
+  }
+}
+
+template <class KernelT>
+void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid& grid) {
   const std::size_t n = particles.size();
   const auto count = static_cast<std::ptrdiff_t>(n);
   // resize() only allocates when the particle count grows.
@@ -51,7 +119,10 @@ void FluidDynamics::compute_rates(Particles& particles, const NeighbourGrid& gri
   const double alpha = numerics_.alpha;
   const double beta = numerics_.beta;
   const double eta2 = numerics_.eta2;
-  constexpr double support = CubicSplineKernel::support_factor;
+  // delta-SPH (Molteni & Colagrossi 2009): delta c0, times h_ij per pair.
+  const double diffusion = numerics_.delta * c0_;
+  const bool diffuse = diffusion > 0.0;
+  constexpr double support = KernelT::support_factor;
   double h_max = 0.0;
 #pragma omp parallel for reduction(max : h_max)
   for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
@@ -72,8 +143,8 @@ void FluidDynamics::compute_rates(Particles& particles, const NeighbourGrid& gri
       const double reach = support * hij;
       if (r2 >= reach * reach) return;
       const double r = std::sqrt(r2);
-      // grad W_ij = f * r_ij, cubic spline of Monaghan 1992 sect. 2 (kernel.hpp).
-      const double f = CubicSplineKernel::gradient_factor(r, hij);
+      // grad W_ij = f * r_ij, kernel of kernel.hpp (cubic spline: Monaghan 1992 sect. 2).
+      const double f = KernelT::gradient_factor(r, hij);
       const double dvx = vxi - vx[j], dvy = vyi - vy[j], dvz = vzi - vz[j];
       const double v_dot_r = dvx * dx + dvy * dy + dvz * dz;
       // mu_ij, Monaghan 1992 sect. 4 (with eq. 4.1).
@@ -95,6 +166,12 @@ void FluidDynamics::compute_rates(Particles& particles, const NeighbourGrid& gri
       azi -= mj * pair_f * dz;
       // Continuity, Monaghan 1992 sect. 2: drho_i/dt = sum m_j v_ij.gradW_ij.
       drhoi += mj * f * v_dot_r;
+      if (diffuse) {
+        // delta-SPH, Molteni & Colagrossi 2009 eq. (5), r_ij = x_i - x_j:
+        // delta h c0 2 (rho_i - rho_j) (r_ij . grad W_ij)/(r^2 + eta^2 h^2) V_j.
+        const double rhoj = rho[j];
+        drhoi += diffusion * hij * 2.0 * (rhoi - rhoj) * (f * r2) / (r2 + eta2 * hij * hij) * (mj / rhoj);
+      }
       // Energy, Monaghan 1992 sect. 3-4: 1/2 sum m_j (..+Pi_ij) v_ij.gradW_ij.
       dei += 0.5 * mj * pair_f * v_dot_r;
     });

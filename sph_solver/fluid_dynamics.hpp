@@ -23,6 +23,21 @@ void update_pressure_and_sound_speed(Particles& particles, const MieGruneisenEos
 ///   artificial viscosity (sect. 4, eq. 4.1):
 ///     Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij  if v_ij . r_ij < 0, else 0,
 ///     mu_ij = h_ij v_ij . r_ij / (r_ij^2 + eta^2 h_ij^2),  c_ij, rho_ij arithmetic means.
+/// Optional numerics (config.hpp, Numerics):
+///   kernel: W is the cubic spline or the Wendland C2 kernel (kernel.hpp); the
+///     choice is a template parameter of the pair loop, so W stays inlined.
+///   delta > 0: delta-SPH density diffusion (Molteni & Colagrossi 2009, Comput.
+///     Phys. Commun. 180:861, eq. 5) added to the continuity equation,
+///       drho_i/dt += delta h_ij c0 sum_j 2 (rho_i - rho_j) (r_ij . grad W_ij)
+///                    / (r_ij^2 + eta^2 h_ij^2) V_j,   V_j = m_j / rho_j,
+///     written with r_ij = x_i - x_j (their psi_ij uses x_j - x_i, hence the
+///     order rho_i - rho_j). Since r_ij . grad W_ij <= 0, a density peak
+///     decreases; the term is exactly zero for uniform density, and the
+///     pairwise V_i V_j (...) is antisymmetric, so sum_i V_i drho_i/dt of the
+///     term vanishes. c0 = the EOS reference sound speed.
+///   xsph > 0: XSPH (Monaghan 1989, J. Comput. Phys. 82:1) drift velocity
+///     correction dv_i = xsph sum_j m_j (v_j - v_i) / rho_ij W_ij, used in the
+///     drift only (compute_xsph_correction), never in the momentum.
 /// The acceleration is the internal one only (gravity and external forces are
 /// added by the integrator). Every pairwise factor is built from symmetric
 /// expressions so that the (j,i) term is bitwise the negative of the (i,j)
@@ -30,7 +45,9 @@ void update_pressure_and_sound_speed(Particles& particles, const MieGruneisenEos
 /// momentum is still conserved to round-off.
 class FluidDynamics {
  public:
-  explicit FluidDynamics(const Numerics& numerics) : numerics_(numerics) {}
+  /// reference_sound_speed is c0 of the delta-SPH term (unused if delta = 0).
+  explicit FluidDynamics(const Numerics& numerics, double reference_sound_speed = 0.0)
+      : numerics_(numerics), c0_(reference_sound_speed) {}
 
   /// Fills ax, ay, az, drho_dt, de_dt from x, v, rho, p, c, mass, h; the grid
   /// must have been built from the same positions with cell size >= 2 max h.
@@ -39,8 +56,22 @@ class FluidDynamics {
   /// max_j |mu_ij| per particle from the last compute_rates (time step).
   const std::vector<double>& max_abs_mu() const { return max_abs_mu_; }
 
+  /// Fills xsph_dv{x,y,z}() with the XSPH velocity correction from x, v, rho,
+  /// mass, h (zero when numerics.xsph = 0); same grid requirement as above.
+  void compute_xsph_correction(const Particles& particles, const NeighbourGrid& grid);
+  const std::vector<double>& xsph_dvx() const { return xsph_dvx_; }
+  const std::vector<double>& xsph_dvy() const { return xsph_dvy_; }
+  const std::vector<double>& xsph_dvz() const { return xsph_dvz_; }
+
  private:
+  template <class KernelT>
+  void compute_rates_with(Particles& particles, const NeighbourGrid& grid);
+  template <class KernelT>
+  void compute_xsph_with(const Particles& particles, const NeighbourGrid& grid);
+
   Numerics numerics_;
+  double c0_ = 0.0;
+  std::vector<double> xsph_dvx_, xsph_dvy_, xsph_dvz_;
   std::vector<double> p_over_rho2_;  // p_i / rho_i^2, shared by all pairs of i
   std::vector<double> max_abs_mu_;
 };

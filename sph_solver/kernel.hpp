@@ -52,4 +52,45 @@ struct CubicSplineKernel {
   }
 };
 
+/// Wendland C2 kernel in 3-D (Wendland 1995, Adv. Comput. Math. 4:389;
+/// Dehnen & Aly 2012, MNRAS 425:1068, Table 1, rescaled to support 2h), q = r/h:
+///   W(r,h) = sigma (1 - q/2)^4 (2q + 1)   0 <= q < 2
+///          = 0                           q >= 2,     sigma = 21/(16 pi h^3).
+/// dW/dr = -5 sigma/h q (1 - q/2)^3, so (1/r) dW/dr = -5 sigma/h^2 (1 - q/2)^3.
+struct WendlandC2Kernel {
+  static constexpr double support_factor = 2.0;  ///< support radius = 2h
+
+  static constexpr double sigma(double h) { return 21.0 / (16.0 * std::numbers::pi * h * h * h); }
+
+  static double value(double r, double h) {
+    const double q = r / h;
+    if (q < 2.0) {
+      const double t = 1.0 - 0.5 * q;
+      const double t2 = t * t;
+      return sigma(h) * t2 * t2 * (2.0 * q + 1.0);
+    }
+    return 0.0;
+  }
+
+  /// dW/dr: analytic derivative of W above.
+  static double derivative(double r, double h) {
+    const double q = r / h;
+    if (q < 2.0) {
+      const double t = 1.0 - 0.5 * q;
+      return -5.0 * sigma(h) / h * q * t * t * t;
+    }
+    return 0.0;
+  }
+
+  /// (1/r) dW/dr, finite at r = 0 (the q divides out analytically).
+  static double gradient_factor(double r, double h) {
+    const double q = r / h;
+    if (q < 2.0) {
+      const double t = 1.0 - 0.5 * q;
+      return -5.0 * sigma(h) / (h * h) * t * t * t;
+    }
+    return 0.0;
+  }
+};
+
 }  // namespace awj::sph

@@ -45,7 +45,7 @@ class CompensatedSum {
 Solver::Solver(const Config& config)
     : config_(validated(config)),
       eos_(config.material.eos, config.material.pressure_cutoff),
-      dynamics_(config.numerics),
+      dynamics_(config.numerics, config.material.eos.c0),
       particles_(generate_jet_particles(config)) {
   recompute_rates();
 }
@@ -58,6 +58,8 @@ void Solver::recompute_rates() {
   for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
   update_pressure_and_sound_speed(particles_, eos_);
   // Cell edge = largest support radius, so the 27-cell stencil is complete.
+  static_assert(CubicSplineKernel::support_factor == WendlandC2Kernel::support_factor,
+                "the cell size below assumes one support radius for every kernel");
   grid_.build(particles_, count > 0 ? CubicSplineKernel::support_factor * h_max : 1.0);
   dynamics_.compute_rates(particles_, grid_);
 }
@@ -84,6 +86,22 @@ void Solver::half_kick(double half_dt) {
 void Solver::drift(double dt) {
   Particles& q = particles_;
   const auto count = static_cast<std::ptrdiff_t>(q.size());
+  if (config_.numerics.xsph > 0.0) {
+    // XSPH (Monaghan 1989): move with v + dv_xsph from v^{n+1/2} at x^n; the
+    // grid is still that of x^n (built by the last recompute_rates). v itself,
+    // and so the momentum, is untouched.
+    dynamics_.compute_xsph_correction(q, grid_);
+    const double* dvx = dynamics_.xsph_dvx().data();
+    const double* dvy = dynamics_.xsph_dvy().data();
+    const double* dvz = dynamics_.xsph_dvz().data();
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < count; ++i) {
+      q.x[i] += dt * (q.vx[i] + dvx[i]);
+      q.y[i] += dt * (q.vy[i] + dvy[i]);
+      q.z[i] += dt * (q.vz[i] + dvz[i]);
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     q.x[i] += dt * q.vx[i];

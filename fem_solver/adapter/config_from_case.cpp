@@ -20,7 +20,18 @@ AxisSpec axis(const cases::Axis& a) {
 
 Config config_from_case(const cases::FemCase& c) {
   Config k;
-  k.material = {c.material().density(), c.material().young(), c.material().poisson()};
+  k.material.density = c.material().density();
+  k.material.young = c.material().young();
+  k.material.poisson = c.material().poisson();
+  if (c.has_plastic()) {
+    PlasticKinematic& p = k.material.plastic;
+    p.enabled = true;
+    p.yield_stress = c.plastic().yield_stress();
+    p.tangent_modulus = c.plastic().tangent_modulus();
+    p.beta = c.plastic().beta();
+    p.cs_c = c.plastic().cowper_symonds_c();
+    p.cs_p = c.plastic().cowper_symonds_p();
+  }
   k.mesh = {axis(c.mesh().x()), axis(c.mesh().y()), axis(c.mesh().z())};
   for (const auto& f : c.fixed()) {
     FixedNodes n;

@@ -126,7 +126,8 @@ void FemParticipant::write_snapshot() {
   using F = protocol::output::Field;
   series_->write(solver_->time(), n.x.data(), n.y.data(), n.z.data(), nn, connectivity_.data(), ne,
                  {F{"displacement", displacement_.data(), nn, 3, F::Node}, F{"velocity", velocity_.data(), nn, 3, F::Node},
-                  F{"stress", stress_.data(), ne, 6, F::Cell}, F{"von_mises", von_mises_.data(), ne, 1, F::Cell}});
+                  F{"stress", stress_.data(), ne, 6, F::Cell}, F{"von_mises", von_mises_.data(), ne, 1, F::Cell},
+                  F{"plastic_strain", e.plastic_strain.data(), ne, 1, F::Cell}});
 }
 
 std::string FemParticipant::finish(bool ok, const std::string& why) {
@@ -145,6 +146,7 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
     r.set("kinetic_energy_final", solver_->kinetic_energy());
     r.set("internal_energy_final", solver_->internal_energy());
     r.set("hourglass_energy_final", solver_->hourglass_energy());
+    r.set("plastic_work", solver_->plastic_work());
     std::vector<double> impulses;
     for (std::size_t w = 0; w < peak_wall_force_.size(); ++w) impulses.push_back(solver_->wall_impulse_normal(int(w)));
     r.set("wall_impulse_normal", impulses);

@@ -17,6 +17,10 @@ Config config_from_case(const cases::SphCase& c) {
   k.numerics.cfl = c.numerics().cfl();
   k.numerics.alpha = c.numerics().alpha();
   k.numerics.beta = c.numerics().beta();
+  k.numerics.kernel = c.numerics().kernel() == cases::SphNumerics::WENDLAND_C2 ? Numerics::Kernel::WendlandC2
+                                                                              : Numerics::Kernel::CubicSpline;
+  k.numerics.delta = c.numerics().density_diffusion();
+  k.numerics.xsph = c.numerics().xsph();
   for (const auto& j : c.jet()) {
     JetColumn col;
     col.tip = vec(j.tip());

@@ -6,6 +6,7 @@ add_executable(fem_tests
   conservation_test.cpp
   bar_impact_test.cpp
   config_validation_test.cpp
+  plastic_kinematic_test.cpp
 )
 target_link_libraries(fem_tests PRIVATE fem_physics GTest::gtest_main)
 gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fem TIMEOUT 60)

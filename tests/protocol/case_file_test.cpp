@@ -123,6 +123,48 @@ TEST(CaseFile, CaseWithNeitherPartIsRefused) {
   EXPECT_NE(m.find("a case needs an 'sph { ... }' part, an 'fem { ... }' part, or both"), std::string::npos) << m;
 }
 
+TEST(CaseFile, PlasticDefaultsAreTheAisi1018BilinearFit) {
+  const cases::Case c = parse_case(replace(kValid, "fem {", "fem {\n  plastic { }"), "valid");
+  EXPECT_DOUBLE_EQ(c.fem().plastic().yield_stress(), 260e6);          // Wang et al. 2010, Table 3
+  EXPECT_NEAR(c.fem().plastic().tangent_modulus(), 273.8e6, 0.1e6);   // 90 MPa / (0.33 - 260/210000)
+  EXPECT_DOUBLE_EQ(c.fem().plastic().beta(), 0.0);
+}
+
+TEST(CaseFile, TangentModulusAboveYoungIsRefused) {
+  const std::string m = refusal(replace(kValid, "fem {", "fem {\n  plastic { tangent_modulus: 3e11 }"));
+  EXPECT_NE(m.find("cases/bad.textproto:9: fem.plastic.tangent_modulus = 3e+11: out of range: it must be in [0, 2.1e+11)"),
+            std::string::npos)
+      << m;
+}
+
+TEST(CaseFile, HardeningBetaAboveOneIsRefused) {
+  const std::string m = refusal(replace(kValid, "fem {", "fem {\n  plastic { beta: 1.5 }"));
+  EXPECT_NE(m.find("fem.plastic.beta = 1.5: out of range: it must be in [0, 1]"), std::string::npos) << m;
+}
+
+TEST(CaseFile, CowperSymondsNeedsBothConstants) {
+  const std::string m = refusal(replace(kValid, "fem {", "fem {\n  plastic { cowper_symonds_c: 40 }"));
+  EXPECT_NE(m.find("fem.plastic.cowper_symonds_c, cowper_symonds_p = 40, 0: give both"), std::string::npos) << m;
+}
+
+TEST(CaseFile, DensityDiffusionAboveOneIsRefused) {
+  const std::string m = refusal(replace(kValid, "sph {", "sph {\n  numerics { density_diffusion: 2 }"));
+  EXPECT_NE(m.find("cases/bad.textproto:5: sph.numerics.density_diffusion = 2: out of range: it must be in [0, 1]"),
+            std::string::npos)
+      << m;
+}
+
+TEST(CaseFile, XsphBelowZeroIsRefused) {
+  const std::string m = refusal(replace(kValid, "sph {", "sph {\n  numerics { xsph: -0.5 }"));
+  EXPECT_NE(m.find("sph.numerics.xsph = -0.5: out of range: it must be in [0, 1]"), std::string::npos) << m;
+}
+
+TEST(CaseFile, UnknownKernelIsRefusedWithItsLine) {
+  const std::string m = refusal(replace(kValid, "sph {", "sph {\n  numerics { kernel: GAUSSIAN }"));
+  EXPECT_NE(m.find("cases/bad.textproto:5:"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown value 'GAUSSIAN' for kernel. Allowed: CUBIC_SPLINE, WENDLAND_C2"), std::string::npos) << m;
+}
+
 TEST(CaseFile, MissingFileSaysWhatToGive) {
   try {
     load_case("no/such.textproto");

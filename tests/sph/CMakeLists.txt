@@ -6,6 +6,7 @@ add_executable(sph_tests
   jet_generator_test.cpp
   conservation_test.cpp
   static_fluid_test.cpp
+  numerics_test.cpp
 )
 target_link_libraries(sph_tests PRIVATE sph_physics GTest::gtest_main)
 gtest_discover_tests(sph_tests)
