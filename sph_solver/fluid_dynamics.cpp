@@ -7,6 +7,17 @@
 #include "sph_solver/kernel.hpp"
 
 namespace awj::sph {
+namespace {
+
+// The farthest a pair can interact is support x the largest h: pairs beyond are skipped early.
+double largest_smoothing_length(const double* h, std::ptrdiff_t count) {
+  double h_max = 0.0;
+#pragma omp parallel for reduction(max : h_max)
+  for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
+  return h_max;
+}
+
+}  // namespace
 
 void update_pressure_and_sound_speed(Particles& particles, const MieGruneisenEos& eos) {
   const auto count = static_cast<std::ptrdiff_t>(particles.size());
@@ -63,10 +74,7 @@ void FluidDynamics::compute_xsph_with(const Particles& particles, const Neighbou
   const double* mass = particles.mass.data();
   const double* h = particles.h.data();
   constexpr double support = KernelT::support_factor;
-  double h_max = 0.0;
-#pragma omp parallel for reduction(max : h_max)
-  for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
-  const double max_reach = support * h_max;
+  const double max_reach = support * largest_smoothing_length(h, count);
 
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
@@ -123,10 +131,7 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
   const double diffusion = numerics_.delta * c0_;
   const bool diffuse = diffusion > 0.0;
   constexpr double support = KernelT::support_factor;
-  double h_max = 0.0;
-#pragma omp parallel for reduction(max : h_max)
-  for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
-  const double max_reach = support * h_max;
+  const double max_reach = support * largest_smoothing_length(h, count);
 
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::ptrdiff_t ii = 0; ii < count; ++ii) {

@@ -12,32 +12,18 @@
 #include "sph_solver/fluid_dynamics.hpp"
 #include "sph_solver/neighbour_grid.hpp"
 #include "sph_solver/solver.hpp"
+#include "test_scenes.hpp"
 
 namespace awj::sph {
 namespace {
+
+using test::colliding_columns;
+using test::momentum_scale;
 
 Config block_at_rest() {
   Config config;
   config.jets.push_back(JetColumn{Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), 1.6e-3, 1.6e-3, 0.0, 1e-4});
   return config;
-}
-
-// Same two colliding columns as conservation_test.cpp.
-Config colliding_columns() {
-  Config config;
-  const double spacing = 1e-4, diameter = 1e-3, length = 1.2e-3, speed = 100.0, gap = 2e-4;
-  const double angle = 150.0 * std::numbers::pi / 180.0;
-  const Eigen::Vector3d a = Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d b = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
-  config.jets.push_back(JetColumn{-gap * a, a, diameter, length, speed, spacing});
-  config.jets.push_back(JetColumn{-gap * b, b, diameter, length, speed, spacing});
-  return config;
-}
-
-double momentum_scale(const Particles& q) {  // sum m |v|
-  double sum = 0.0;
-  for (std::size_t i = 0; i < q.size(); ++i) sum += q.mass[i] * std::sqrt(q.vx[i] * q.vx[i] + q.vy[i] * q.vy[i] + q.vz[i] * q.vz[i]);
-  return sum;
 }
 
 // Deterministic velocities of a few m/s (splitmix64, so no library RNG).
