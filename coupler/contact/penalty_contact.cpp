@@ -26,16 +26,22 @@ struct SelectedFace {
 };
 
 // Among the candidate segments, the one whose projection is inside and whose
-// signed distance d = (p - x_c).n lies in [-max_depth, r_p] with the largest
-// d: the nearest segment the node is in front of or shallowly behind
-// (LS-DYNA Theory Manual, contact chapter, nearest-segment search;
-// max_depth = max(r_p, extent/2) bounds the accepted penetration like
-// OpenRadioss TYPE7's gap-limited search). Ties go to the lower face index so
-// the choice does not depend on candidate order.
+// signed distance d = (p - x_c).n lies in [-max_depth, r_p] with the
+// smallest d: the deepest penetration (LS-DYNA Theory Manual, contact
+// chapter, segment search; max_depth = max(r_p, extent/2) bounds the
+// accepted penetration like OpenRadioss TYPE7's gap-limited search). In a
+// concave region (a dent, a crater) a particle can be in front of one face
+// and behind its neighbour at once; taking the least penetrated face would
+// let it sink into the neighbour unresisted and later be pushed out with
+// energy it never gave (in a plastically dented plate the contact then
+// created energy instead of storing it). On a convex edge an outside
+// particle's projection falls outside the other face, so nothing changes
+// there. Ties go to the lower face index so the choice does not depend on
+// candidate order.
 SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
                          double radius) {
   SelectedFace best;
-  double best_distance = -std::numeric_limits<double>::infinity();
+  double best_distance = std::numeric_limits<double>::infinity();
   for (const int face : hash.candidates(p)) {
     if (!hash.inflated_box_contains(face, p)) continue;
     const QuadProjection projection = project_onto_bilinear_quad(face_corners(surface, face), p);
@@ -43,13 +49,26 @@ SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, 
     const double max_depth = std::max(radius, 0.5 * hash.face_extent(face));
     const double d = projection.signed_distance;
     if (d < -max_depth || d > radius) continue;
-    if (d > best_distance || (d == best_distance && face < best.face)) {
+    if (d < best_distance || (d == best_distance && face < best.face)) {
       best_distance = d;
       best.face = face;
       best.projection = projection;
     }
   }
   return best;
+}
+
+// x + v window / 2 for every point of `from` (copy-assignment keeps the
+// buffers' capacity, so a steady window does not allocate).
+template <class Interface>
+void predict_mid_window(const Interface& from, double window, Interface& to) {
+  to = from;
+  const double half = 0.5 * window;
+  for (std::size_t i = 0; i < to.x.size(); ++i) {
+    to.x[i] += half * to.vx[i];
+    to.y[i] += half * to.vy[i];
+    to.z[i] += half * to.vz[i];
+  }
 }
 
 }  // namespace
@@ -68,12 +87,14 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
   validate_window(window);
 
   resize_buffers(particles.size(), surface.node_count());
+  predict_mid_window(particles, window, predicted_particles_);
+  predict_mid_window(surface, window, predicted_surface_);
   double max_radius = 0.0;
   for (const double r : particles.radius) max_radius = std::max(max_radius, r);
-  hash_.build(surface, max_radius);
+  hash_.build(predicted_surface_, max_radius);
 
-  find_and_resolve_contacts(particles, surface, parameters, window);
-  scatter_reactions(surface);
+  find_and_resolve_contacts(predicted_particles_, predicted_surface_, parameters, window);
+  scatter_reactions(predicted_surface_);
   return result_;
 }
 

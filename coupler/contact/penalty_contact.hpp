@@ -14,7 +14,11 @@ namespace awj::coupler {
 class PenaltyContact {
  public:
   // Contact forces to be held constant over a coupling window of length
-  // `window` (s); the penalty stiffness is k = s m* / window^2. The returned
+  // `window` (s); the penalty stiffness is k = s m* / window^2. They are
+  // evaluated where both sides will be at mid-window, x + v window / 2: a
+  // force held over the window then does the work of the spring's midpoint
+  // rule, which is exact for a linear spring, instead of lagging half a window
+  // behind the motion and feeding energy into every bounce. The returned
   // reference stays valid until the next call; buffers are reused between
   // windows. Throws std::invalid_argument on bad input.
   const ContactResult& compute(const ParticleInterface& particles, const SurfaceInterface& surface,
@@ -34,6 +38,9 @@ class PenaltyContact {
   void scatter_reactions(const SurfaceInterface& surface);
 
   FaceHash hash_;
+  // Both sides moved to mid-window; buffers reused from window to window.
+  ParticleInterface predicted_particles_;
+  SurfaceInterface predicted_surface_;
   ContactResult result_;
   // Per particle, written by the parallel pass and summed by the serial one.
   std::vector<double> normal_force_;

@@ -26,10 +26,11 @@ struct ReferenceContact {
 
 // All-pairs reference of the face selection rule: every face is projected;
 // keep the inside projection with d = (p - x_c).n in [-max(r, extent/2), r]
-// and the largest d (lower index on ties); contact when d - r < 0.
+// and the smallest d, the deepest penetration (lower index on ties); contact
+// when d - r < 0.
 ReferenceContact brute_force_contact(const SurfaceInterface& s, const Eigen::Vector3d& p, double radius) {
   ReferenceContact best;
-  double best_d = -std::numeric_limits<double>::infinity();
+  double best_d = std::numeric_limits<double>::infinity();
   for (int f = 0; f < static_cast<int>(s.face_count()); ++f) {
     QuadCorners c;
     for (int a = 0; a < 4; ++a) {
@@ -39,7 +40,7 @@ ReferenceContact brute_force_contact(const SurfaceInterface& s, const Eigen::Vec
     const QuadProjection q = project_onto_bilinear_quad(c, p);
     const double d = q.signed_distance;
     if (!q.inside || d < -std::max(radius, 0.5 * bilinear_quad_extent(c)) || d > radius) continue;
-    if (d > best_d) {
+    if (d < best_d) {
       best_d = d;
       best = {f, q.xi, q.eta, d - radius};
     }

@@ -1,5 +1,6 @@
 // Forces of the nodes-to-surface penalty contact.
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <random>
 #include <stdexcept>
@@ -99,13 +100,15 @@ TEST(PenaltyContact, PenaltyForceEqualsStiffnessTimesPenetration) {
 
 TEST(PenaltyContact, ReactionIsSplitByShapeFunctions) {
   // Reference: node reaction f_a = -N_a(xi_c, eta_c) F (Hallquist, Goudreau
-  // & Benson 1985). Tolerance 1e-13 relative to |F|.
-  const double xi = 0.3, eta = -0.6, radius = 0.05;
+  // & Benson 1985), at the particle's mid-window position. Tolerance 1e-13
+  // relative to |F|.
+  const double window = 1e-3, vx = 0.4, vy = -0.2, radius = 0.05;
+  const double xi = 0.3 + 0.5 * window * vx, eta = -0.6 + 0.5 * window * vy;
   const SurfaceInterface surface = flat_square_face(1.0);
   ParticleInterface particles;
-  add_particle(particles, {xi, eta, radius - 2e-3}, Eigen::Vector3d(0.4, -0.2, -1.0), 0.5, radius);
+  add_particle(particles, {0.3, -0.6, radius - 2e-3}, Eigen::Vector3d(vx, vy, -1.0), 0.5, radius);
   PenaltyContact contact;
-  const ContactResult& r = contact.compute(particles, surface, {0.1, 0.2, 0.4}, 1e-3);
+  const ContactResult& r = contact.compute(particles, surface, {0.1, 0.2, 0.4}, window);
   ASSERT_EQ(r.active_pairs, 1);
   EXPECT_NEAR(r.particle_xi[0], xi, 1e-14);
   EXPECT_NEAR(r.particle_eta[0], eta, 1e-14);
@@ -158,7 +161,7 @@ TEST(PenaltyContact, NoForceWhenSeparated) {
   const double radius = 0.05;
   const SurfaceInterface surface = flat_square_face(1.0);
   ParticleInterface particles;
-  add_particle(particles, {0.1, 0.1, radius + 1e-9}, {0.0, 0.0, -10.0}, 1.0, radius);  // just clear
+  add_particle(particles, {0.1, 0.1, radius + 1e-9}, {0.0, 0.0, 10.0}, 1.0, radius);   // just clear, leaving
   add_particle(particles, {0.1, 0.1, -1.1}, {0.0, 0.0, 0.0}, 1.0, radius);            // beyond the slab
   add_particle(particles, {1.5, 0.1, 0.0}, {0.0, 0.0, 0.0}, 1.0, radius);             // beside the face
   PenaltyContact contact;
@@ -180,15 +183,83 @@ TEST(PenaltyContact, NoAdhesionWithDamping) {
   ParticleInterface particles;
   add_particle(particles, {0.0, 0.2, radius - 1e-4}, {0.0, 0.0, 50.0}, 1.0, radius);
   PenaltyContact contact;
-  const ContactResult& r = contact.compute(particles, surface, {0.1, 1.0, 0.0}, 1e-3);
+  // Window 1 us: at mid-window the particle is still 0.75e-4 deep.
+  const ContactResult& r = contact.compute(particles, surface, {0.1, 1.0, 0.0}, 1e-6);
   ASSERT_EQ(r.active_pairs, 1);
   EXPECT_GE(r.particle_fz[0], 0.0);
-  EXPECT_EQ(r.particle_fz[0], 0.0);  // k delta = 10 N, c v_n = 2 sqrt(1e5) * 50 N: fully clipped
+  EXPECT_EQ(r.particle_fz[0], 0.0);  // k delta = 7.5e6 N, c v_n = 2 sqrt(1e11) * 50 = 3.2e7 N: fully clipped
   EXPECT_GE(r.normal_force_sum, 0.0);
 
   // Approaching, the same damping adds to the spring force.
   particles.vz[0] = -50.0;
-  EXPECT_GT(contact.compute(particles, surface, {0.1, 1.0, 0.0}, 1e-3).particle_fz[0], 0.1 / 1e-6 * 1e-4);
+  EXPECT_GT(contact.compute(particles, surface, {0.1, 1.0, 0.0}, 1e-6).particle_fz[0], 0.1 / 1e-12 * 1e-4);
+}
+
+TEST(PenaltyContact, ForceAtMidWindowBouncesAParticleElastically) {
+  // Reference: undamped penalty contact is elastic, so a particle dropped on
+  // a fixed face leaves with the speed it came with (restitution 1). The
+  // force is held over each window and the particle moves exactly under it;
+  // evaluated at the window's start, the force would lag the motion and
+  // return more energy than it took. Tolerance 1 % on the speed (the windows
+  // in which contact begins and ends are only partly in contact).
+  constexpr double kRestitutionTolerance = 0.01;
+  const double radius = 0.05, mass = 1e-3, speed = 2.0, window = 1e-4;
+  SurfaceInterface surface = flat_square_face(1e3);
+  ParticleInterface particle;
+  add_particle(particle, {0.1, 0.2, radius + 0.3 * speed * window}, {0.0, 0.0, -speed}, mass, radius);
+  PenaltyContact contact;
+  int windows_in_contact = 0;
+  for (int w = 0; w < 1000 && particle.vz[0] <= speed && particle.z[0] < radius + speed * window; ++w) {
+    const double f = contact.compute(particle, surface, {0.1, 0.0, 0.0}, window).particle_fz[0];
+    if (f != 0.0) ++windows_in_contact;
+    particle.z[0] += particle.vz[0] * window + 0.5 * f / mass * window * window;
+    particle.vz[0] += f / mass * window;
+  }
+  std::printf("restitution %.5f over %d windows in contact\n", particle.vz[0] / speed, windows_in_contact);
+  ASSERT_GT(windows_in_contact, 5);  // the contact was resolved, not jumped over
+  EXPECT_NEAR(particle.vz[0] / speed, 1.0, kRestitutionTolerance);
+}
+
+TEST(PenaltyContact, InAConcaveCreaseTheDeeperPenetrationIsResisted) {
+  // Reference: in a V-shaped crease (two faces meeting at x = 0, each rising
+  // 20 degrees from it) a particle just left of the crease touches both
+  // faces; the force is k times the deeper penetration, along that face's
+  // normal (deepest-segment search, penalty_contact.cpp). The least
+  // penetrated face would be the left one here. Tolerance 1e-12 relative.
+  const double slope = std::tan(20.0 * M_PI / 180.0), radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
+  SurfaceInterface s;
+  // Nodes: 0,1 on the left edge (x = -1), 2,3 on the crease (x = 0), 4,5 on the right edge (x = 1).
+  const double xs[6] = {-1, -1, 0, 0, 1, 1}, ys[6] = {-1, 1, -1, 1, -1, 1};
+  for (int a = 0; a < 6; ++a) {
+    s.x.push_back(xs[a]);
+    s.y.push_back(ys[a]);
+    s.z.push_back(slope * std::abs(xs[a]));
+    s.vx.push_back(0.0);
+    s.vy.push_back(0.0);
+    s.vz.push_back(0.0);
+    s.mass.push_back(1.0);
+  }
+  s.faces.push_back({0, 2, 3, 1});  // left face, normal up and toward the crease
+  s.faces.push_back({2, 4, 5, 3});  // right face
+  const Eigen::Vector3d n_left = Eigen::Vector3d(slope, 0.0, 1.0).normalized();
+  const Eigen::Vector3d n_right = Eigen::Vector3d(-slope, 0.0, 1.0).normalized();
+  // 0.6 r in front of the left face at x = -0.005: the point itself lies just
+  // right of the crease, nearer the right face's plane.
+  const Eigen::Vector3d foot(-0.005, 0.1, slope * 0.005);
+  const Eigen::Vector3d p = foot + 0.6 * radius * n_left;
+  const double d_left = 0.6 * radius;
+  const double d_right = p.dot(n_right);  // the right face's plane passes through the origin
+  ASSERT_LT(d_right, d_left);             // the right face is penetrated more
+  ASSERT_GT(p.x() - d_right * n_right.x(), 0.0);  // its projection is inside the right face
+  ParticleInterface particle;
+  add_particle(particle, p, Eigen::Vector3d::Zero(), mass, radius);
+  PenaltyContact contact;
+  const ContactResult& r = contact.compute(particle, s, {scale, 0.0, 0.0}, window);
+  const double k = scale * mass / (window * window);
+  ASSERT_EQ(r.active_pairs, 1);
+  EXPECT_EQ(r.particle_face[0], 1);
+  const Eigen::Vector3d expected = k * (radius - d_right) * n_right;
+  EXPECT_LE((particle_force(r, 0) - expected).norm(), 1e-12 * expected.norm());
 }
 
 TEST(PenaltyContact, StabilityLimitIsTwoOverOmega) {
