@@ -26,7 +26,7 @@ fem { material { density: -7860 }
 
 TEST(BadInput, RunCoupledRefusesNegativeDensityWithExitCode2BeforeStartingAnything) {
   const std::string out = fresh_out_dir("bad_density");
-  const Result r = run_coupled(write_case(out, kSmallCoupled), out, 56110);
+  const Result r = run_coupled(write_case(out, kSmallCoupled), out, 25110);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("case.textproto:4: fem.material.density = -7860: out of range: it must be > 0 (kg/m^3)"),
             std::string::npos)
@@ -105,11 +105,11 @@ TEST(BadInput, UnknownOptionIsRefusedWithTheUsage) {
 
 TEST(MissingPeer, ParticipantGivesUpOnAnAbsentCouplerNamingTheEndpoint) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/sph_solver' --connect tcp://127.0.0.1:56111 --join-timeout 1 --out " +
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/sph_solver' --connect tcp://127.0.0.1:25111 --join-timeout 1 --out " +
                        fresh_out_dir("no_coupler"));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("tcp://127.0.0.1:56111"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tcp://127.0.0.1:25111"), std::string::npos) << r.output;
   EXPECT_LT(s, 10.0);
 }
 
@@ -119,7 +119,7 @@ TEST(MissingPeer, CouplerGivesUpOnAParticipantThatNeverJoinsNamingIt) {
   text.replace(text.find("density: -7860"), 14, "density: 7860");
   text += "coupling { join_timeout: 1 }\n";
   const Result r = run(std::string("'") + AWJ_BIN_DIR + "/coupler' --case " + write_case(out, text) +
-                       " --bind tcp://127.0.0.1:56112 --out " + out + " --quiet");
+                       " --bind tcp://127.0.0.1:25112 --out " + out + " --quiet");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("no particles, surface participant joined within 1"), std::string::npos) << r.output;
 }

@@ -52,7 +52,7 @@ wire::Envelope hello(unsigned version, wire::Role role) {
 }
 
 TEST(Handshake, CouplerRefusesAnotherProtocolVersionWithAReason) {
-  CouplerProcess coupler("handshake_version", 56120);
+  CouplerProcess coupler("handshake_version", 25120);
   protocol::ParticipantChannel ch(coupler.endpoint(), "third_party", {});
   ch.send(hello(2, wire::SURFACE), 10s);
   const wire::Envelope answer = ch.receive(10s);
@@ -63,7 +63,7 @@ TEST(Handshake, CouplerRefusesAnotherProtocolVersionWithAReason) {
 }
 
 TEST(Handshake, CouplerRefusesARoleTheCaseHasNoPartFor) {
-  CouplerProcess coupler("handshake_role", 56121);
+  CouplerProcess coupler("handshake_role", 25121);
   protocol::ParticipantChannel ch(coupler.endpoint(), "third_party", {});
   ch.send(hello(1, wire::PARTICLES), 10s);
   const wire::Envelope answer = ch.receive(10s);
@@ -72,7 +72,7 @@ TEST(Handshake, CouplerRefusesARoleTheCaseHasNoPartFor) {
 }
 
 TEST(Handshake, WelcomeCarriesTheCaseSectionEndTimeAndAnUnboundedRegion) {
-  CouplerProcess coupler("handshake_welcome", 56122);
+  CouplerProcess coupler("handshake_welcome", 25122);
   protocol::ParticipantChannel ch(coupler.endpoint(), "third_party", {});
   ch.send(hello(1, wire::SURFACE), 10s);
   const wire::Envelope answer = ch.receive(10s);

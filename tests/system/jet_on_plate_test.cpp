@@ -24,7 +24,7 @@ TEST(JetOnPlate, SteadyNormalForceEqualsMomentumFluxRhoAV2) {
   const double expected = rho * M_PI * d * d / 4 * v * v;
 
   const std::string out = fresh_out_dir("jet_on_plate");
-  const Result r = run_coupled(case_file, out, 56101);
+  const Result r = run_coupled(case_file, out, 25101);
   ASSERT_EQ(r.exit_code, 0) << r.output;
 
   // The tip touches the plate (top face z = 0) when its lowest particles close

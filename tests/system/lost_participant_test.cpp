@@ -34,7 +34,7 @@ TEST(LostParticipant, KilledSolverStopsTheOthersWithinSecondsAndLeavesReadableFi
   const std::string out = fresh_out_dir("killed_sph");
   const std::string cmd = "AWJ_BIN_DIR='" + std::string(AWJ_BIN_DIR) + "' " + source_path("run_coupled.sh") + " " +
                           source_path("cases/jet_on_plate.textproto") + " --out " + out +
-                          " --bind tcp://127.0.0.1:56104 > " + out + "/run_coupled.out 2>&1";
+                          " --bind tcp://127.0.0.1:25104 > " + out + "/run_coupled.out 2>&1";
   const pid_t runner = fork();
   ASSERT_GE(runner, 0);
   if (runner == 0) {
@@ -45,6 +45,9 @@ TEST(LostParticipant, KilledSolverStopsTheOthersWithinSecondsAndLeavesReadableFi
   const auto start = Clock::now();
   while (!(std::filesystem::exists(out + "/sph_000001.h5") && std::filesystem::exists(out + "/fem_000001.h5"))) {
     ASSERT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 300) << "the run never got going";
+    int early = 0;
+    ASSERT_EQ(waitpid(runner, &early, WNOHANG), 0) << "the run ended before it got going:\n"
+                                                   << read_text(out + "/run_coupled.out");
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   const pid_t sph = pid_of(out + "/processes.txt", "sph_solver");

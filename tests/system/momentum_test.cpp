@@ -17,7 +17,7 @@ constexpr double kRelativeTolerance = 1e-9;
 
 TEST(CoupledMomentum, TotalMomentumOfParticlesAndNodesIsConserved) {
   const std::string out = fresh_out_dir("free_jet_momentum");
-  const Result r = run_coupled(source_path("cases/free_jet_momentum.textproto"), out, 56102);
+  const Result r = run_coupled(source_path("cases/free_jet_momentum.textproto"), out, 25102);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto p0s = json_numbers(out + "/sph_solver_summary.json", "momentum_initial");
   const auto p1s = json_numbers(out + "/sph_solver_summary.json", "momentum_final");

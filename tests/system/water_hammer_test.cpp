@@ -64,7 +64,7 @@ TEST(WaterHammer, PeakPressureAtFirstContactIsTheHugoniotPressure) {
   EXPECT_NEAR(expected, 1.1033e9, 1e-4 * 1.1033e9);  // the published check value
 
   const std::string out = fresh_out_dir("water_hammer");
-  const Result r = run_coupled(case_file, out, 56103);
+  const Result r = run_coupled(case_file, out, 25103);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const double radius = c.sph().jet(0).diameter() / 2, spacing = c.sph().jet(0).spacing();
   const double phase = (radius - radius / 2) / shock_velocity(w, up);
