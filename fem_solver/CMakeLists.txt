@@ -12,6 +12,7 @@ add_library(fem_physics STATIC
   boundary.cpp
   erosion.cpp
   surface.cpp
+  penetration.cpp
   solver.cpp
 )
 target_include_directories(fem_physics PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,9 +4,11 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "fem_solver/mesh.hpp"
+#include "fem_solver/penetration.hpp"
 
 namespace awj::fem {
 
@@ -112,6 +114,9 @@ struct Config {
   std::vector<VelocityRegion> initial_velocity_regions;  // applied in order after initial_velocity
   double hourglass_coefficient = 0.1;  // Q_hg of LS-DYNA hourglass type 1
   double time_step_scale = 0.9;        // fraction of the element critical step
+  // Where the output measures the depth of penetration (penetration.hpp);
+  // none: no depth output. The solver itself does not use it.
+  std::optional<PenetrationProbe> penetration;
 };
 
 }  // namespace awj::fem

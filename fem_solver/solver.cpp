@@ -493,6 +493,7 @@ void Solver::step(double dt) {
   zero_prescribed_acceleration(prescribed_, n.ax.data(), n.ay.data(), n.az.data());
   constraint_work += apply_prescribed_velocity_work(prescribed_, n);
   external_work_ += dt * external_power + constraint_work;
+  coupling_work_ += dt * external_power;
 
   time_ += dt;
   ++steps_;

@@ -94,6 +94,8 @@ class Solver {
   // Work done on the body by the external forces, the prescribed velocities
   // and the rigid walls (J), paired with v^{n+1/2} (energy_balance.hpp).
   double external_work() const { return external_work_; }
+  /// The part of external_work() done by the external (coupling) forces alone.
+  double coupling_work() const { return coupling_work_; }
   // Faces of config.non_reflecting that still carry a dashpot (owner live).
   const std::vector<std::array<int, 4>>& non_reflecting_faces() const { return dashpot_faces_; }
   EnergyBalance energy_balance() const;
@@ -166,7 +168,7 @@ class Solver {
   int eroded_elements_ = 0, detached_nodes_ = 0;
   double eroded_mass_ = 0, eroded_kinetic_ = 0, eroded_internal_ = 0, eroded_hourglass_ = 0;
   Eigen::Vector3d eroded_momentum_ = Eigen::Vector3d::Zero();
-  double boundary_absorbed_ = 0, external_work_ = 0;
+  double boundary_absorbed_ = 0, external_work_ = 0, coupling_work_ = 0;
   double kinetic0_ = 0, internal0_ = 0;  // taken at the start of the first step
 };
 

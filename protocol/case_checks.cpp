@@ -1,5 +1,7 @@
 #include "protocol/case_checks.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <filesystem>
@@ -529,6 +531,66 @@ void check_velocity_region(const Checker& k, const Scope& f) {
   k.vec3(f, "velocity", true);
 }
 
+/// A direction field of s: given (every component, not all zero) or, absent,
+/// filled with `fallback`. Returns it scaled so that its largest component
+/// is +-1 (so that its norm cannot overflow).
+std::array<double, 3> direction(const Checker& k, const Scope& s, const char* name, std::array<double, 3> fallback) {
+  if (!k.has(s, name)) {
+    Scope v = k.child(s, name, false);
+    k.number(v, "x", any(""), fallback[0]);
+    k.number(v, "y", any(""), fallback[1]);
+    k.number(v, "z", any(""), fallback[2]);
+  } else {
+    k.vec3(s, name, true, true);
+  }
+  const auto& v = *dynamic_cast<const cases::Vec3*>(k.child(s, name, false).msg);
+  std::array<double, 3> out{v.x(), v.y(), v.z()};
+  const double big = std::max({std::abs(out[0]), std::abs(out[1]), std::abs(out[2])});
+  for (double& c : out) c /= big;
+  return out;
+}
+
+double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+std::string show(const std::array<double, 3>& v) {
+  return "(" + show(v[0]) + ", " + show(v[1]) + ", " + show(v[2]) + ")";
+}
+
+/// fem.penetration: where the depth of penetration is measured
+/// (fem_solver/penetration.hpp). Completes direction to a unit vector and
+/// profile_direction to the unit vector perpendicular to it (Gram-Schmidt).
+void check_penetration(const Checker& k, const Scope& fem) {
+  if (!k.has(fem, "penetration")) return;
+  Scope p = k.child(fem, "penetration", false);
+  k.vec3(p, "entry", true);
+  std::array<double, 3> d = direction(k, p, "direction", {0, 0, -1});
+  std::array<double, 3> a = direction(k, p, "profile_direction", {1, 0, 0});
+  const double nd = std::sqrt(dot(d, d)), na = std::sqrt(dot(a, a));
+  for (double& c : d) c /= nd;
+  for (double& c : a) c /= na;
+  const double cosine = dot(d, a);
+  if (!(std::abs(cosine) < 0.99)) {
+    const Scope v = k.child(p, "profile_direction", false);
+    const auto& given = *dynamic_cast<const cases::Vec3*>(v.msg);
+    k.fail(v.line, v.path, show(std::array<double, 3>{given.x(), given.y(), given.z()}),
+           "nearly parallel to direction (|cos| = " + show(std::abs(cosine)) +
+               "; it must be < 0.99): give the profile's axis across the jet, e.g. { x: 1 y: 0 z: 0 } for a "
+               "jet along z");
+  }
+  // Gram-Schmidt: the part of a perpendicular to d, then unit.
+  for (int i = 0; i < 3; ++i) a[i] -= cosine * d[i];
+  const double na_perp = std::sqrt(dot(a, a));
+  for (double& c : a) c /= na_perp;
+  auto* m = dynamic_cast<cases::PenetrationProbe*>(p.msg);
+  m->mutable_direction()->set_x(d[0]), m->mutable_direction()->set_y(d[1]), m->mutable_direction()->set_z(d[2]);
+  auto* across = m->mutable_profile_direction();
+  across->set_x(a[0]), across->set_y(a[1]), across->set_z(a[2]);
+  k.number(p, "profile_half_width", positive("m"), 2e-3);
+  k.number(p, "profile_points", between(2, 10000, "points"), 41.0);
+}
+
 void check_fem(const Checker& k, const Scope& s) {
   // Defaults: AISI 1018, Wang et al. 2010, Table 3.
   Scope m = k.child(s, "material", false);
@@ -575,6 +637,7 @@ void check_fem(const Checker& k, const Scope& s) {
   // Flanagan-Belytschko viscous form: above 0.15 may destabilise (LS-DYNA manual, *HOURGLASS).
   k.number(s, "hourglass_coefficient", between(0, 0.15), 0.1);
   k.number(s, "time_step_scale", {0, true, 1, false, ""}, 0.9);
+  check_penetration(k, s);
 }
 
 }  // namespace

@@ -128,15 +128,21 @@ void Solver::half_kick(double half_dt) {
   Particles& q = particles_;
   const auto count = static_cast<std::ptrdiff_t>(q.size());
   const double gx = gravity_.x(), gy = gravity_.y(), gz = gravity_.z();
-#pragma omp parallel for schedule(static)
+  double work = 0.0, gravity_work = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : work, gravity_work)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     const double inv_m = 1.0 / q.mass[i];
+    const double vx0 = q.vx[i], vy0 = q.vy[i], vz0 = q.vz[i];
     q.vx[i] += half_dt * (q.ax[i] + gx + q.fx_ext[i] * inv_m);
     q.vy[i] += half_dt * (q.ay[i] + gy + q.fy_ext[i] * inv_m);
     q.vz[i] += half_dt * (q.az[i] + gz + q.fz_ext[i] * inv_m);
+    work += 0.5 * half_dt * (q.fx_ext[i] * (vx0 + q.vx[i]) + q.fy_ext[i] * (vy0 + q.vy[i]) + q.fz_ext[i] * (vz0 + q.vz[i]));
+    gravity_work += 0.5 * half_dt * q.mass[i] * (gx * (vx0 + q.vx[i]) + gy * (vy0 + q.vy[i]) + gz * (vz0 + q.vz[i]));
     q.rho[i] += half_dt * q.drho_dt[i];
     q.e[i] += half_dt * q.de_dt[i];
   }
+  external_work_ += work;
+  gravity_work_ += gravity_work;
   const std::vector<double>& force = dynamics_.wall_force();
   for (std::size_t k = 0; k < wall_impulse_.size(); ++k)
     wall_impulse_[k] += half_dt * Eigen::Vector3d(force[3 * k], force[3 * k + 1], force[3 * k + 2]);

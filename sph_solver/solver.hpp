@@ -35,7 +35,9 @@ namespace awj::sph {
 /// the region of interest are removed; h follows Numerics::smoothing_length
 /// in each half kick (Eq. 8 from the new rho, or Eq. 9 integrated with it).
 /// What leaves or enters the system this way is tallied (Flux), so that
-/// momentum and energy balances can still be closed.
+/// momentum and energy balances can still be closed; so is the work of the
+/// coupling forces and of gravity. The rigid walls' work is not: their pair
+/// terms (Adami et al. 2012) do not conserve energy, only momentum.
 class Solver {
  public:
   /// Validates the configuration (std::invalid_argument), generates the jet
@@ -89,6 +91,12 @@ class Solver {
   /// Impulse of wall k on the fluid since the start [N s]: sum over half
   /// kicks of half_dt times the force, so it equals the momentum the wall gave.
   Eigen::Vector3d wall_impulse(std::size_t k) const { return wall_impulse_.at(k); }
+  /// Work of the external (coupling) forces fx_ext... since the start [J]:
+  /// per half kick, f . (v_before + v_after) / 2 half_dt, which is exactly the
+  /// kinetic energy those forces add in that kick (the kick is linear in f).
+  double external_work() const { return external_work_; }
+  /// Work of gravity since the start [J], booked the same way.
+  double gravity_work() const { return gravity_work_; }
   const std::vector<InletEmitter>& inlets() const { return inlets_; }
 
   const Config& config() const { return config_; }
@@ -109,6 +117,7 @@ class Solver {
   WallParticles walls_;
   NeighbourGrid wall_grid_;
   std::vector<Eigen::Vector3d> wall_impulse_;
+  double external_work_ = 0.0, gravity_work_ = 0.0;
   std::vector<InletEmitter> inlets_;
   std::vector<std::uint8_t> keep_;
   std::int64_t next_id_ = 0;

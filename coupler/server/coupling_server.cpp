@@ -40,7 +40,15 @@ std::chrono::milliseconds ms(double seconds) {
 const std::vector<std::string> kHistoryColumns = {
     "time", "window", "sph_substeps", "fem_substeps", "force_x", "force_y", "force_z",
     "normal_force_sum", "penalty_energy", "contact_work", "active_pairs", "particles_sent", "nodes_sent",
-    "sph_compute_s", "fem_compute_s", "contact_compute_s", "coupler_work_s", "window_wall_s"};
+    "sph_compute_s", "fem_compute_s", "contact_compute_s", "coupler_work_s", "window_wall_s",
+    // The coupled energy balance at the window's end (coupler/coupling/energy_balance.hpp).
+    "jet_kinetic_energy", "jet_internal_energy", "jet_kinetic_energy_lost", "target_kinetic_energy",
+    "target_internal_energy", "target_dissipated_energy", "target_energy_gained", "contact_energy",
+    "energy_residual"};
+
+EnergyAccount account_from_wire(const wire::EnergyAccount& e) {
+  return {e.kinetic(), e.internal(), e.dissipated(), e.supplied(), e.coupling_work(), e.other_work()};
+}
 
 }  // namespace
 
@@ -347,13 +355,18 @@ void CouplingServer::run_window() {
   ++windows_;
 
   collect_states();  // the window's end
+  record_energy();
+  const EnergyAccount& jet = energy_.jet();
+  const EnergyAccount& target = energy_.target();
   const double row[] = {t_start, dt,
                         sph ? double(sph->state.substeps()) : 0.0, fem ? double(fem->state.substeps()) : 0.0,
                         total[0], total[1], total[2],
                         r ? r->normal_force_sum : 0.0, r ? r->penalty_energy : 0.0, contact_work_,
                         r ? double(r->active_pairs) : 0.0, double(particles_.size()), double(surface_.node_count()),
                         sph ? sph->state.compute_seconds() : 0.0, fem ? fem->state.compute_seconds() : 0.0,
-                        contact_s, coupler_work, seconds_since(wall0)};
+                        contact_s, coupler_work, seconds_since(wall0),
+                        jet.kinetic, jet.internal, energy_.jet_kinetic_energy_lost(), target.kinetic, target.internal,
+                        target.dissipated, energy_.target_energy_gained(), energy_.contact_energy(), energy_.residual()};
   history_.append(row);
   compute_seconds_[0] += row[13];
   compute_seconds_[1] += row[14];
@@ -395,6 +408,13 @@ void CouplingServer::stop_all(const std::string& reason) {
   }
 }
 
+void CouplingServer::record_energy() {
+  const Peer* sph = find(wire::PARTICLES);
+  const Peer* fem = find(wire::SURFACE);
+  if (!sph || !fem || !sph->state.has_energy() || !fem->state.has_energy()) return;
+  energy_.record(account_from_wire(sph->state.energy()), account_from_wire(fem->state.energy()));
+}
+
 void CouplingServer::write_progress(bool force) {
   const auto now = Clock::now();
   if (!force && now - last_progress_ < std::chrono::milliseconds(500)) return;
@@ -404,11 +424,15 @@ void CouplingServer::write_progress(bool force) {
   const double rate = windows_ / std::max(wall, 1e-9);
   const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
   char line[256];
-  std::snprintf(line, sizeof line, "t = %.4e s  %5.1f %%  %7.0f windows/s  ETA %6.1f s  contact force %.4g N\n",
+  std::snprintf(line, sizeof line, "t = %.4e s  %5.1f %%  %7.0f windows/s  ETA %6.1f s  contact force %.4g N",
                 time_, 100 * frac, rate, eta,
                 history_.rows() ? std::hypot(history_.column(4).back(), history_.column(5).back(), history_.column(6).back()) : 0.0);
+  std::string text = line;
+  // What the participants say of themselves (State.progress), e.g. the depth.
+  for (const auto& p : peers_)
+    if (p.has_state && !p.state.progress().empty()) text += "  " + p.name + ": " + p.state.progress();
   try {
-    po::atomic_write_text(options_.out_dir + "/progress.txt", line);
+    po::atomic_write_text(options_.out_dir + "/progress.txt", text + "\n");
   } catch (const std::exception&) {
     // Progress is a courtesy; never fail a run over it.
   }
@@ -440,6 +464,16 @@ void CouplingServer::write_summary(bool ok, const std::string& why) const {
   k.set("impulse_on_surface", std::vector<double>{impulse_[0], impulse_[1], impulse_[2]});
   k.set("contact_work", contact_work_);
   k.set("peak_normal_force_sum", peak_normal_force_);
+  if (energy_.started()) {
+    // coupler/coupling/energy_balance.hpp; relative_error = residual / jet kinetic energy lost.
+    auto& e = k.object("energy_balance");
+    e.set("jet_kinetic_energy_lost", energy_.jet_kinetic_energy_lost());
+    e.set("jet_internal_energy_gained", energy_.jet_internal_energy_gained());
+    e.set("target_energy_gained", energy_.target_energy_gained());
+    e.set("contact_energy", energy_.contact_energy());
+    e.set("residual", energy_.residual());
+    e.set("relative_error", energy_.relative_error());
+  }
   auto& parts = s.object("participants");
   for (const auto& p : peers_) parts.set(p.name, role_name(p.role));
   s.write(options_.out_dir + "/coupler_summary.json");
@@ -457,6 +491,7 @@ int CouplingServer::run() {
     if (!options_.quiet) std::cerr << "coupler: listening on " << endpoint_ << "\n";
     join();
     collect_states();
+    record_energy();
     while (time_ < case_.end_time() * (1 - 1e-12)) run_window();
     stop_all("end time reached");
     history_.flush();

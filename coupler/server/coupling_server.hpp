@@ -14,6 +14,7 @@
 #include "protocol/case.pb.h"
 #include "protocol/coupler_channel.hpp"
 #include "protocol/output/history_table.hpp"
+#include "coupler/coupling/energy_balance.hpp"
 
 namespace awj::coupler {
 
@@ -49,6 +50,7 @@ class CouplingServer {
   Peer* find(const std::string& id);
   Peer* find(wire::Role role);
   void write_progress(bool force);
+  void record_energy();  // from the States just collected, when both sides report an account
   void write_summary(bool ok, const std::string& why) const;
   std::string describe(const Peer& p) const;
 
@@ -67,6 +69,7 @@ class CouplingServer {
   SurfaceFromWire surface_from_wire_;
   PenaltyContact contact_;
   protocol::output::HistoryTable history_;
+  CoupledEnergyBalance energy_;
 
   double time_ = 0;
   unsigned long long windows_ = 0;

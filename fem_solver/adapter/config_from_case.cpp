@@ -102,6 +102,13 @@ Config config_from_case(const cases::FemCase& c) {
   }
   k.hourglass_coefficient = c.hourglass_coefficient();
   k.time_step_scale = c.time_step_scale();
+  if (c.has_penetration()) {
+    // The case reader has made direction unit and profile_direction unit and
+    // perpendicular to it (protocol/case_checks.cpp).
+    const cases::PenetrationProbe& p = c.penetration();
+    k.penetration = PenetrationProbe{vec(p.entry()), vec(p.direction()), vec(p.profile_direction()),
+                                     p.profile_half_width(), p.profile_points()};
+  }
   return k;
 }
 

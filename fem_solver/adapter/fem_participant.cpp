@@ -1,10 +1,16 @@
 #include "fem_solver/adapter/fem_participant.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <limits>
+#include <span>
+#include <stdexcept>
 
 #include "fem_solver/adapter/config_from_case.hpp"
 #include "protocol/output/run_summary.hpp"
@@ -26,7 +32,21 @@ void FemParticipant::configure(const wire::Welcome& w) {
   const Config config = config_from_case(w.surface_case());
   solver_ = std::make_unique<Solver>(config);
   series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir(), "fem", protocol::output::Topology::Hexahedra);
-  history_ = std::make_unique<protocol::output::HistoryTable>(out_dir() + "/" + name() + "_history.h5", kHistoryColumns);
+  history_columns_ = kHistoryColumns;
+  probe_ = config.penetration;
+  if (probe_) {
+    history_columns_.push_back("penetration_depth");
+    through_depth_ = through_depth(solver_->nodes(), probe_->entry, probe_->direction);
+    depth_max_ = -std::numeric_limits<double>::infinity();
+    profile_path_ = out_dir() + "/fem_crater_profile.csv";
+    std::ofstream csv(profile_path_, std::ios::trunc);
+    csv << "time,offset,depth\n";
+    if (!csv) {
+      throw std::runtime_error("cannot write " + profile_path_ +
+                               " (the crater profile of fem.penetration): check that the output folder is writable");
+    }
+  }
+  history_ = std::make_unique<protocol::output::HistoryTable>(out_dir() + "/" + name() + "_history.h5", history_columns_);
   momentum0_ = solver_->momentum();
   peak_wall_force_.assign(config.walls.size(), 0.0);
   connectivity_.clear();
@@ -41,6 +61,14 @@ void FemParticipant::configure(const wire::Welcome& w) {
 void FemParticipant::write_state(wire::State& s, const wire::Box& region) {
   const Nodes& n = solver_->nodes();
   state_head(s, solver_->time(), solver_->stable_dt());
+  // The energy account of energy_balance.hpp in the protocol's terms.
+  const EnergyBalance e = solver_->energy_balance();
+  wire::EnergyAccount& energy = *s.mutable_energy();
+  energy.set_kinetic(e.kinetic);
+  energy.set_internal(e.internal);
+  energy.set_dissipated(e.hourglass + e.eroded_kinetic + e.eroded_internal + e.eroded_hourglass + e.boundary_absorbed);
+  energy.set_coupling_work(solver_->coupling_work());
+  energy.set_other_work(e.external_work - solver_->coupling_work());
   wire::SurfaceState& ss = *s.mutable_surface();
   // Nodes in the region, and every node of each face that has one there, so
   // that the coupler gets whole faces.
@@ -82,6 +110,17 @@ void FemParticipant::write_state(wire::State& s, const wire::Box& region) {
     for (const auto& f : solver_->surface_faces()) for (int a : f) ss.add_face_node(a);
     sent_revision_ = solver_->surface_revision();
   }
+  s.set_progress(progress());
+}
+
+std::string FemParticipant::progress() const {
+  char text[96];
+  if (probe_) {
+    std::snprintf(text, sizeof text, "depth %.3f mm, eroded %d elements", depth_ * 1e3, solver_->eroded_elements());
+  } else {
+    std::snprintf(text, sizeof text, "eroded %d elements", solver_->eroded_elements());
+  }
+  return text;
 }
 
 void FemParticipant::read_forces(const wire::Advance& a) {
@@ -146,10 +185,27 @@ void FemParticipant::write_snapshot() {
                   F{"stress", stress_.data(), ne, 6, F::Cell}, F{"von_mises", von_mises_.data(), ne, 1, F::Cell},
                   F{"plastic_strain", e.plastic_strain.data(), ne, 1, F::Cell},
                   F{"eroded", eroded_.data(), ne, 1, F::Cell}});
+  write_crater_profile();
+}
+
+void FemParticipant::write_crater_profile() {
+  if (!probe_) return;
+  crater_profile(solver_->nodes(), solver_->surface_faces(), *probe_, through_depth_, profile_);
+  std::ofstream csv(profile_path_, std::ios::app);
+  csv.precision(12);
+  for (int i = 0; i < probe_->points; ++i) {
+    csv << solver_->time() << ',' << profile_offset(*probe_, i) << ',' << profile_[i] << '\n';
+  }
+  if (!csv) throw std::runtime_error("cannot append to " + profile_path_ + ": check the free space of the output folder");
 }
 
 void FemParticipant::append_history(int substeps) {
   const EnergyBalance b = solver_->energy_balance();
+  if (probe_) {
+    depth_ = depth_along_line(solver_->nodes(), solver_->surface_faces(), probe_->entry, probe_->direction,
+                              through_depth_);
+    depth_max_ = std::max(depth_max_, depth_);
+  }
   const double row[] = {solver_->time(),
                         static_cast<double>(substeps),
                         b.kinetic,
@@ -164,8 +220,22 @@ void FemParticipant::append_history(int substeps) {
                         b.relative_error(),
                         static_cast<double>(solver_->eroded_elements()),
                         static_cast<double>(solver_->detached_nodes()),
-                        solver_->eroded_mass()};
-  history_->append(row);
+                        solver_->eroded_mass(),
+                        depth_};  // only with a probe: history_columns_ then has it
+  static_assert(std::size(row) == 16, "one value per kHistoryColumns entry, then penetration_depth");
+  assert(kHistoryColumns.size() + 1 == std::size(row) && history_columns_.size() <= std::size(row));
+  history_->append(std::span<const double>(row, history_columns_.size()));
+}
+
+double FemParticipant::eroded_volume() const {
+  // Solver::eroded_mass() is that of the detached nodes, which lags the
+  // elements (a node stays while one element holds it); an eroded element's
+  // mass is rho V0, so rho V0 / rho = V0.
+  const ElementState& e = solver_->element_state();
+  double volume = 0;
+  for (int k = 0; k < e.size(); ++k)
+    if (e.eroded[k]) volume += e.volume0[k];
+  return volume;
 }
 
 std::string FemParticipant::finish(bool ok, const std::string& why) {
@@ -200,6 +270,14 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
     r.set("detached_nodes", static_cast<long long>(solver_->detached_nodes()));
     r.set("eroded_mass", solver_->eroded_mass());
     r.set("eroded_momentum", std::vector<double>{pe.x(), pe.y(), pe.z()});
+    r.set("eroded_volume", eroded_volume());
+    if (probe_) {
+      depth_ = depth_along_line(solver_->nodes(), solver_->surface_faces(), probe_->entry, probe_->direction,
+                                through_depth_);
+      depth_max_ = std::max(depth_max_, depth_);
+      r.set("penetration_depth", depth_);
+      r.set("penetration_depth_max", depth_max_);
+    }
     std::vector<double> impulses;
     for (std::size_t w = 0; w < peak_wall_force_.size(); ++w) impulses.push_back(solver_->wall_impulse_normal(int(w)));
     r.set("wall_impulse_normal", impulses);

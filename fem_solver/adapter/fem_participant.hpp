@@ -3,11 +3,13 @@
 // physics library, plus its output (snapshots, summary). The same object runs
 // a case alone (protocol::run_alone) or coupled (protocol::run_participant).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "fem_solver/penetration.hpp"
 #include "fem_solver/solver.hpp"
 #include "protocol/output/history_table.hpp"
 #include "protocol/output/snapshot_series.hpp"
@@ -30,9 +32,16 @@ class FemParticipant : public protocol::SolverParticipant {
  private:
   void write_snapshot();
   void append_history(int substeps);
+  // With a probe: the crater profile now, appended to fem_crater_profile.csv.
+  void write_crater_profile();
+  // The State's progress text: the depth (with a probe) and the eroded count.
+  std::string progress() const;
+  // Initial volume of the eroded elements (m^3): their mass rho V0 over rho.
+  double eroded_volume() const;
 
   // One row per window of <name>_history.h5/.csv: the energy account
-  // (energy_balance.hpp) and the erosion counts.
+  // (energy_balance.hpp) and the erosion counts; with a probe, then the
+  // column "penetration_depth" (history_columns_).
   static const std::vector<std::string> kHistoryColumns;
 
   std::unique_ptr<Solver> solver_;
@@ -46,6 +55,14 @@ class FemParticipant : public protocol::SolverParticipant {
   Eigen::Vector3d momentum0_ = Eigen::Vector3d::Zero();
   std::vector<int> connectivity_;
   std::vector<double> displacement_, velocity_, stress_, von_mises_, eroded_;
+
+  // Depth of penetration (penetration.hpp), when the case gives fem.penetration.
+  std::vector<std::string> history_columns_;
+  std::optional<PenetrationProbe> probe_;
+  double through_depth_ = 0;             // the depth of a cut through (m)
+  double depth_ = 0, depth_max_ = 0;     // at the last window, and the largest so far (m)
+  std::vector<double> profile_;          // depth at each profile point, reused
+  std::string profile_path_;             // <out>/fem_crater_profile.csv
 };
 
 }  // namespace awj::fem

@@ -11,9 +11,10 @@ namespace {
 
 Eigen::Vector3d vec(const cases::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
-std::string format(const char* pattern, double a, double b = 0, double c = 0, double d = 0) {
+template <class... Numbers>
+std::string format(const char* pattern, Numbers... numbers) {
   char line[256];
-  std::snprintf(line, sizeof line, pattern, a, b, c, d);
+  std::snprintf(line, sizeof line, pattern, static_cast<double>(numbers)...);
   return line;
 }
 
@@ -62,8 +63,9 @@ double full_density_diameter(const Config& k, double water_flow, double abrasive
   return sph::full_density_diameter(q, speed);
 }
 
-// Wang et al. 2010 sect. 4: the jet from the cutting conditions (Table 1).
-void add_cutting_jet(const cases::CuttingConditions& c, Config& k, std::vector<std::string>* report) {
+}  // namespace
+
+CuttingConditions cutting_inputs(const cases::CuttingConditions& c, const Config& k) {
   CuttingConditions in;
   in.pump_pressure = c.pump_pressure();
   in.orifice_diameter = c.orifice_diameter();
@@ -74,6 +76,14 @@ void add_cutting_jet(const cases::CuttingConditions& c, Config& k, std::vector<s
   in.momentum_transfer_efficiency = c.momentum_transfer_efficiency();
   in.water_density = k.water().reference_density();
   if (k.has_abrasive()) in.abrasive_density = k.materials[kAbrasive].reference_density();
+  return in;
+}
+
+namespace {
+
+// Wang et al. 2010 sect. 4: the jet from the cutting conditions (Table 1).
+void add_cutting_jet(const cases::CuttingConditions& c, Config& k, std::vector<std::string>* report) {
+  const CuttingConditions in = cutting_inputs(c, k);
   const JetConditions jet = jet_conditions(in);
   const Eigen::Vector3d direction = vec(c.direction()).normalized();
   const Eigen::Vector3d traverse = c.traverse_speed() * vec(c.traverse_direction()).normalized();
@@ -113,8 +123,7 @@ void add_cutting_jet(const cases::CuttingConditions& c, Config& k, std::vector<s
     report->push_back(format("cutting: column %.4g mm x %.4g mm at full density carries %.5g g/s water, %.5g g/s abrasive: "
                              "%.3g times the physical flows",
                              column.diameter * 1e3, column.length * 1e3, jet.mixing_tube_column_water_mass_flow * 1e3,
-                             jet.mixing_tube_column_abrasive_mass_flow * 1e3) +
-                      format(" (%.3g)", jet.mixing_tube_column_excess));
+                             jet.mixing_tube_column_abrasive_mass_flow * 1e3, jet.mixing_tube_column_excess));
 }
 
 }  // namespace

@@ -19,12 +19,14 @@ void SphParticipant::configure(const wire::Welcome& w) {
   begin(w);
   std::vector<std::string> report;
   const Config config = config_from_case(w.particles_case(), &report);
+  if (w.particles_case().has_cutting()) cutting_ = w.particles_case().cutting();
   solver_ = std::make_unique<Solver>(config);
   series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir(), "sph", protocol::output::Topology::Points);
   std::vector<std::string> columns = {"time", "particles", "mass", "kinetic_energy", "internal_energy",
                                       "momentum_x", "momentum_y", "momentum_z", "emitted_count", "emitted_mass",
                                       "removed_count", "removed_mass", "removed_momentum_x", "removed_momentum_y",
-                                      "removed_momentum_z", "removed_kinetic_energy"};
+                                      "removed_momentum_z", "removed_kinetic_energy", "removed_internal_energy",
+                                      "emitted_kinetic_energy", "emitted_internal_energy", "external_work"};
   for (std::size_t k = 0; k < config.walls.size(); ++k)
     for (const char* q : {"force", "impulse"})
       for (const char* c : {"x", "y", "z"}) columns.push_back("wall" + std::to_string(k) + "_" + q + "_" + c);
@@ -67,7 +69,8 @@ void SphParticipant::append_history() {
   row_ = {solver_->time(), static_cast<double>(solver_->particles().size()), solver_->mass(),
           solver_->kinetic_energy(), solver_->internal_energy(), m.x(), m.y(), m.z(),
           static_cast<double>(in.count), in.mass, static_cast<double>(out.count), out.mass,
-          out.momentum.x(), out.momentum.y(), out.momentum.z(), out.kinetic_energy};
+          out.momentum.x(), out.momentum.y(), out.momentum.z(), out.kinetic_energy,
+          out.internal_energy, in.kinetic_energy, in.internal_energy, solver_->external_work()};
   for (std::size_t k = 0; k < solver_->config().walls.size(); ++k) {
     const Eigen::Vector3d f = solver_->wall_force(k), j = solver_->wall_impulse(k);
     row_.insert(row_.end(), {f.x(), f.y(), f.z(), j.x(), j.y(), j.z()});
@@ -78,6 +81,17 @@ void SphParticipant::append_history() {
 void SphParticipant::write_state(wire::State& s, const wire::Box& region) {
   const Particles& p = solver_->particles();
   state_head(s, solver_->time(), solver_->stable_dt());
+  // Energy account: removed particles took their energy away, inlets brought
+  // theirs; the work of rigid walls is not booked (solver.hpp).
+  const Solver::Flux& in = solver_->emitted();
+  const Solver::Flux& out = solver_->removed();
+  wire::EnergyAccount& energy = *s.mutable_energy();
+  energy.set_kinetic(solver_->kinetic_energy());
+  energy.set_internal(solver_->internal_energy());
+  energy.set_dissipated(out.kinetic_energy + out.internal_energy);
+  energy.set_supplied(in.kinetic_energy + in.internal_energy);
+  energy.set_coupling_work(solver_->external_work());
+  energy.set_other_work(solver_->gravity_work());
   wire::ParticleState& ps = *s.mutable_particles();
   sent_.clear();
   double vmax2 = 0, rmax = 0;
@@ -169,6 +183,24 @@ std::string SphParticipant::finish(bool ok, const std::string& why) {
     r.set("kinetic_energy_initial", kinetic0_);
     r.set("kinetic_energy_final", solver_->kinetic_energy());
     r.set("internal_energy_final", solver_->internal_energy());
+    r.set("external_work", solver_->external_work());
+    r.set("gravity_work", solver_->gravity_work());
+    if (cutting_) {
+      // The jet made from the cutting conditions (jet_conditions.hpp).
+      const JetConditions jet = jet_conditions(cutting_inputs(*cutting_, solver_->config()));
+      auto& c = r.object("cutting");
+      c.set("pump_pressure", cutting_->pump_pressure());
+      c.set("water_velocity", jet.water_velocity);
+      c.set("water_mass_flow", jet.water_mass_flow);
+      c.set("mixture_velocity", jet.mixture_velocity);
+      c.set("abrasive_mass_flow", jet.abrasive_mass_flow);
+      c.set("abrasive_volume_fraction", jet.abrasive_volume_fraction);
+      c.set("traverse_speed", cutting_->traverse_speed());
+    }
+    r.set("removed_momentum", std::vector<double>{solver_->removed().momentum.x(), solver_->removed().momentum.y(),
+                                                  solver_->removed().momentum.z()});
+    r.set("emitted_momentum", std::vector<double>{solver_->emitted().momentum.x(), solver_->emitted().momentum.y(),
+                                                  solver_->emitted().momentum.z()});
     r.set("peak_pressure", peak_pressure_);
     r.set("peak_pressure_time", peak_pressure_time_);
     r.set("seed", static_cast<long long>(solver_->config().seed));

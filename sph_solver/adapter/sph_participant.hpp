@@ -3,6 +3,7 @@
 // SPH physics library, plus its output (snapshots, summary). The same object
 // runs a case alone (protocol::run_alone) or coupled (protocol::run_participant).
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ class SphParticipant : public protocol::SolverParticipant {
   double kinetic0_ = 0;
   std::vector<double> scratch_, material_;  // field buffers for output
   std::vector<double> row_;                 // history row buffer
+  std::optional<cases::CuttingConditions> cutting_;  // the case's cutting block, for the summary
 };
 
 }  // namespace awj::sph

@@ -9,3 +9,7 @@ gtest_discover_tests(coupler_tests)
 add_executable(coupler_server_tests interface_from_wire_test.cpp)
 target_link_libraries(coupler_server_tests PRIVATE coupler_server GTest::gtest_main)
 gtest_discover_tests(coupler_server_tests)
+
+add_executable(coupler_coupling_tests energy_balance_test.cpp)
+target_link_libraries(coupler_coupling_tests PRIVATE coupler_coupling GTest::gtest_main)
+gtest_discover_tests(coupler_coupling_tests)

@@ -14,6 +14,7 @@ add_executable(fem_tests
   erosion_test.cpp
   energy_balance_test.cpp
   velocity_region_test.cpp
+  penetration_test.cpp
 )
 target_link_libraries(fem_tests PRIVATE fem_physics GTest::gtest_main)
 gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fem TIMEOUT 60)

@@ -1,0 +1,49 @@
+#pragma once
+// The coupled energy balance of the jet and the target, from the energy
+// accounts the two participants report each window (protocol EnergyAccount).
+//
+// Each participant keeps E = kinetic + internal + dissipated, and
+//   E - E(first State) = supplied + coupling_work + other_work + its own error.
+// The work the coupler's forces did on both sides together is minus the
+// energy the contact interface took, the contact ("sliding interface")
+// energy of LS-DYNA's glstat:
+//   contact = -(coupling_work_jet + coupling_work_target),
+// positive when the interface stores or dissipates energy; a negative
+// contact energy means the contact scheme created energy. The balance
+//   jet energy lost = target energy gained + contact energy
+// then holds up to the residual, the sum of the participants' own errors:
+//   residual = sum over both of (E - E0 - supplied - coupling_work - other_work).
+
+namespace awj::coupler {
+
+struct EnergyAccount {
+  double kinetic = 0, internal = 0, dissipated = 0, supplied = 0, coupling_work = 0, other_work = 0;
+  double held() const { return kinetic + internal + dissipated; }
+};
+
+class CoupledEnergyBalance {
+ public:
+  /// The accounts at the end of a window; the first call sets the start.
+  void record(const EnergyAccount& jet, const EnergyAccount& target);
+  bool started() const { return started_; }
+
+  /// K0 + supplied - K - (what was removed): the jet's kinetic energy lost.
+  double jet_kinetic_energy_lost() const;
+  /// Change of the jet's internal energy (compression and viscous heat).
+  double jet_internal_energy_gained() const { return jet_.internal - jet0_.internal; }
+  /// Change of kinetic + internal + dissipated of the target, less its other work.
+  double target_energy_gained() const { return target_.held() - target0_.held() - target_.other_work; }
+  double contact_energy() const { return -(jet_.coupling_work + target_.coupling_work); }
+  double residual() const;
+  /// residual / jet_kinetic_energy_lost(), 0 while the jet has lost nothing.
+  double relative_error() const;
+
+  const EnergyAccount& jet() const { return jet_; }
+  const EnergyAccount& target() const { return target_; }
+
+ private:
+  bool started_ = false;
+  EnergyAccount jet0_, target0_, jet_, target_;
+};
+
+}  // namespace awj::coupler
