@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs a case: the coupler and the solvers it needs, on this machine.
 #   ./run_coupled.sh [CASE] [--out DIR] [--bind ENDPOINT]
-# CASE is a file (cases/jet_on_plate.textproto) or a name in cases/ (jet_on_plate);
-# default jet_on_plate. Output goes to DIR (default out/<case name>).
+# CASE is a file (cases/awjm_100MPa.textproto) or a name in cases/ (awjm_100MPa);
+# default awjm_100MPa. Output goes to DIR (default out/<case name>).
 # --bind overrides the case's coupling.endpoint, e.g. tcp://0.0.0.0:5555 so that
 # a solver started by hand elsewhere (sph_solver --connect tcp://HOST:5555) can join;
 # --only coupler,fem_solver starts only those here and waits for the others.
@@ -10,7 +10,7 @@
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
-case_arg="jet_on_plate" out="" endpoint="" only=""
+case_arg="awjm_100MPa" out="" endpoint="" only=""
 while (($#)); do
   case "$1" in
     --out) out=${2:?--out needs a directory}; shift 2 ;;
@@ -143,6 +143,17 @@ if [[ -n $failed ]]; then
 fi
 [[ -f $out/progress.txt ]] && cat "$out/progress.txt" >&2
 [[ -f $out/coupler_summary.json ]] && cat "$out/coupler_summary.json"
+# The figures an engineer reads first, from the summaries (docs/awjm.md).
+value() { [[ -f $1 ]] && sed -n "s/.*\"$2\": \([-+0-9.eE]*\).*/\1/p" "$1" | head -n 1; }
+wall=$(value "$out/coupler_summary.json" wall_seconds)
+depth=$(value "$out/fem_solver_summary.json" penetration_depth)
+volume=$(value "$out/fem_solver_summary.json" eroded_volume)
+error=$(value "$out/coupler_summary.json" relative_error)
+line="run_coupled.sh: done in ${wall:-?} s"
+[[ -n $depth ]] && line+=$(awk -v d="$depth" 'BEGIN { printf ", depth of penetration %.4g mm", 1e3 * d }')
+[[ -n $volume ]] && line+=$(awk -v v="$volume" 'BEGIN { printf ", eroded volume %.4g mm^3", 1e9 * v }')
+[[ -n $error ]] && line+=$(awk -v e="$error" 'BEGIN { printf ", energy balance error %.2f %% of the jet kinetic energy lost", 100 * e }')
+echo "$line" >&2
 for n in coupler sph_solver fem_solver; do
   [[ -f $out/${n}_summary.json ]] && echo "run_coupled.sh: summary in $out/${n}_summary.json" >&2
 done

@@ -1,0 +1,108 @@
+// The paper's study (Wang et al. 2010, sect. 4) at coarse resolution: the
+// sweep command runs the pressure series 100, 200, 350 MPa and two traverse
+// rates on cases/awjm_coarse_*.textproto through run_coupled.sh, and writes
+// its table and plots. One sweep serves every check, so this is one test.
+// References and tolerances (the acceptance bounds):
+// - the coupled energy balance of the 100 MPa run closes within 5 % of the
+//   jet's kinetic energy lost (coupler/coupling/energy_balance.hpp);
+// - the momentum the jet lost, from the particles' velocities (and what left
+//   the region), equals the time integral of the contact force the coupler
+//   reports within 1 % (Newton's third law: the coupler hands both sides
+//   equal and opposite forces);
+// - the 100 MPa run takes under 2 minutes and erodes target material;
+// - the depth of penetration increases with pressure (the paper's Fig. 6).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "run_support.hpp"
+
+namespace awj::system_test {
+namespace {
+
+constexpr double kEnergyTolerance = 0.05;
+constexpr double kMomentumTolerance = 0.01;
+constexpr double kWallSecondsLimit = 120.0;
+
+bool is_png(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  in.read(head, 8);
+  return in.gcount() == 8 && std::string(head + 1, 3) == "PNG";
+}
+
+double result(const std::string& run, const std::string& file, const std::string& key) {
+  const auto v = json_numbers(run + "/" + file, key);
+  EXPECT_EQ(v.size(), 1u) << key << " in " << run << "/" << file;
+  return v.empty() ? NAN : v[0];
+}
+
+TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure) {
+  const std::string out = fresh_out_dir("awjm_sweep");
+  const Result r = run("/usr/bin/python3 " + source_path("scripts/awjm_sweep.py") +
+                       " --pressure-case " + source_path("cases/awjm_coarse_100MPa.textproto") +
+                       " --traverse-case " + source_path("cases/awjm_coarse_traverse.textproto") +
+                       " --pressures 100,200,350 --traverse-rates 23,400 --out " + out);
+  std::printf("%s\n", r.output.c_str());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  // The table and the plots.
+  std::ifstream table(out + "/sweep.csv");
+  std::string header, row;
+  std::getline(table, header);
+  EXPECT_NE(header.find("depth_mm"), std::string::npos) << header;
+  int rows = 0;
+  while (std::getline(table, row)) rows += !row.empty();
+  EXPECT_EQ(rows, 5);
+  for (const char* png : {"depth_vs_pressure", "depth_vs_traverse", "jet_velocity_vs_pressure", "depth_vs_time",
+                          "contact_force_vs_time", "energy_balance_vs_time", "crater_profiles"})
+    EXPECT_TRUE(is_png(out + "/" + png + ".png")) << png;
+
+  // The 100 MPa run: time, erosion, energy, momentum.
+  const std::string p100 = out + "/runs/awjm_p100";
+  const double wall = result(p100, "coupler_summary.json", "wall_seconds");
+  const double eroded = result(p100, "fem_solver_summary.json", "eroded_elements");
+  const double lost = result(p100, "coupler_summary.json", "jet_kinetic_energy_lost");
+  const double residual = result(p100, "coupler_summary.json", "residual");
+  const double contact = result(p100, "coupler_summary.json", "contact_energy");
+  std::printf("100 MPa: wall %.1f s, %g elements eroded, jet kinetic energy lost %.4g J, residual %.3g J (%.2f %%), "
+              "contact energy %.4g J\n", wall, eroded, lost, residual, 100 * residual / lost, contact);
+  EXPECT_LT(wall, kWallSecondsLimit);
+  EXPECT_GE(eroded, 1);
+  ASSERT_GT(lost, 0);
+  EXPECT_LT(std::abs(residual) / lost, kEnergyTolerance);
+
+  const auto p0 = json_numbers(p100 + "/sph_solver_summary.json", "momentum_initial");
+  const auto p1 = json_numbers(p100 + "/sph_solver_summary.json", "momentum_final");
+  const auto removed = json_numbers(p100 + "/sph_solver_summary.json", "removed_momentum");
+  const auto emitted = json_numbers(p100 + "/sph_solver_summary.json", "emitted_momentum");
+  const auto impulse = json_numbers(p100 + "/coupler_summary.json", "impulse_on_surface");
+  ASSERT_EQ(impulse.size(), 3u);
+  double difference = 0, size = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double jet_lost = p0[i] - p1[i] - removed[i] + emitted[i];
+    difference += std::pow(jet_lost - impulse[i], 2);
+    size += impulse[i] * impulse[i];
+  }
+  std::printf("momentum the jet lost against the contact impulse: relative difference %.3g\n",
+              std::sqrt(difference / size));
+  EXPECT_GT(std::sqrt(size), 0.1 * std::abs(p0[2]));  // the jet really hit
+  EXPECT_LT(std::sqrt(difference / size), kMomentumTolerance);
+
+  // Depth of penetration against pressure.
+  std::vector<double> depth;
+  for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350"})
+    depth.push_back(result(out + "/runs/" + run, "fem_solver_summary.json", "penetration_depth"));
+  std::printf("depth of penetration: %.4g mm (100 MPa), %.4g mm (200 MPa), %.4g mm (350 MPa)\n", 1e3 * depth[0],
+              1e3 * depth[1], 1e3 * depth[2]);
+  EXPECT_GT(depth[0], 0);
+  EXPECT_GT(depth[1], depth[0]);
+  EXPECT_GT(depth[2], depth[1]);
+}
+
+}  // namespace
+}  // namespace awj::system_test
