@@ -59,12 +59,14 @@ void FaceHash::build(const SurfaceInterface& surface, double max_particle_radius
       hi = hi.cwiseMax(x);
     }
     const double extent = (hi - lo).maxCoeff();
-    // Accepted contacts lie within `depth` of the face along its normal and
-    // (up to the inside tolerance) over its footprint: pad each axis by the
-    // depth times that axis's share of the normal, widened by how much the
-    // normal turns across a warped face.
+    // Accepted contacts lie within `depth` of the face along its normal over
+    // its footprint (pad each axis by the depth times that axis's share of
+    // the normal, widened by how much the normal turns across a warped face),
+    // or within a particle radius of its edges and corners (pad every axis
+    // by the largest radius).
     const double depth = inflation(extent, max_particle_radius);
-    const Eigen::Vector3d pad = depth * face_normal_spread(surface, f) + Eigen::Vector3d::Constant(1e-3 * extent);
+    const Eigen::Vector3d pad = (depth * face_normal_spread(surface, f)).cwiseMax(max_particle_radius) +
+                                Eigen::Vector3d::Constant(1e-3 * extent);
     lo -= pad;
     hi += pad;
     box_min_x_[f] = lo.x(), box_min_y_[f] = lo.y(), box_min_z_[f] = lo.z();

@@ -19,43 +19,58 @@ QuadCorners face_corners(const SurfaceInterface& s, int face) {
           node_position(s, nodes[3])};
 }
 
-// The master segment a slave node is tested against, with its projection.
+// The master segment a slave node is tested against: its projection, the
+// signed distance of the particle's centre from the surface there and the
+// contact normal.
 struct SelectedFace {
   int face = -1;
   QuadProjection projection;
+  double distance = 0.0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
 };
 
-// Among the candidate segments, the one whose projection is inside and whose
-// signed distance d = (p - x_c).n lies in [-max_depth, r_p] with the
-// smallest d: the deepest penetration (LS-DYNA Theory Manual, contact
-// chapter, segment search; max_depth = max(r_p, extent/2) bounds the
-// accepted penetration like OpenRadioss TYPE7's gap-limited search). In a
-// concave region (a dent, a crater) a particle can be in front of one face
-// and behind its neighbour at once; taking the least penetrated face would
-// let it sink into the neighbour unresisted and later be pushed out with
-// energy it never gave (in a plastically dented plate the contact then
-// created energy instead of storing it). On a convex edge an outside
-// particle's projection falls outside the other face, so nothing changes
-// there. Ties go to the lower face index so the choice does not depend on
-// candidate order.
+// The nearest point of the surface to a particle's centre p (LS-DYNA Theory
+// Manual, contact chapter, nearest-segment search):
+// - p behind the surface: of the faces p projects into, the one with the
+//   deepest d = (p - x_c).n in [-max_depth, 0) (max_depth = max(r_p,
+//   extent/2), like OpenRadioss TYPE7's gap-limited search). In a concave
+//   dent p can be in front of one face and behind its neighbour; the least
+//   penetrated face would let it sink into the neighbour unresisted.
+// - p in front: the closest point within r_p over the faces it projects into
+//   and, where it projects beyond a face's edge, the clamped point on that
+//   edge or corner, for a face whose outer side p is on. The normal is then
+//   (p - x_c)/|p - x_c|. Without the edges, a particle over a convex kink
+//   (the rim of a dent, a bent row of faces) projects into neither face,
+//   meets no resistance until it has sunk deep and is then thrown out with
+//   energy it never gave; with them the gap is continuous over the kink.
+// Ties go to the lower face index so the choice does not depend on candidate
+// order.
 SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
                          double radius) {
-  SelectedFace best;
-  double best_distance = std::numeric_limits<double>::infinity();
+  SelectedFace behind, front;
+  behind.distance = std::numeric_limits<double>::infinity();
+  front.distance = std::numeric_limits<double>::infinity();
   for (const int face : hash.candidates(p)) {
     if (!hash.inflated_box_contains(face, p)) continue;
     const QuadProjection projection = project_onto_bilinear_quad(face_corners(surface, face), p);
-    if (!projection.inside) continue;
-    const double max_depth = std::max(radius, 0.5 * hash.face_extent(face));
+    if (projection.normal.squaredNorm() == 0.0) continue;  // degenerate face
     const double d = projection.signed_distance;
-    if (d < -max_depth || d > radius) continue;
-    if (d < best_distance || (d == best_distance && face < best.face)) {
-      best_distance = d;
-      best.face = face;
-      best.projection = projection;
+    if (projection.inside && d < 0.0) {
+      const double max_depth = std::max(radius, 0.5 * hash.face_extent(face));
+      if (d >= -max_depth && (d < behind.distance || (d == behind.distance && face < behind.face)))
+        behind = {face, projection, d, projection.normal};
+      continue;
+    }
+    if (d < 0.0) continue;  // beyond an edge, on the inner side of the face's plane
+    const Eigen::Vector3d offset = p - projection.point;
+    const double distance = projection.inside ? d : offset.norm();
+    if (distance > radius) continue;
+    if (distance < front.distance || (distance == front.distance && face < front.face)) {
+      const Eigen::Vector3d normal = projection.inside || distance == 0.0 ? projection.normal : Eigen::Vector3d(offset / distance);
+      front = {face, projection, distance, normal};
     }
   }
-  return best;
+  return behind.face >= 0 ? behind : front;
 }
 
 // x + v window / 2 for every point of `from` (copy-assignment keeps the
@@ -123,8 +138,8 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     // Signed gap g = (p - x_c).n - r_p (Hallquist, Goudreau & Benson 1985,
     // penetration check l = n.(t - c); LS-DYNA Theory Manual, contact chapter).
     const QuadProjection& q = selected.projection;
-    assert(q.inside && std::abs(q.normal.norm() - 1.0) < 1e-12);
-    const double gap = q.signed_distance - radius;
+    assert(std::abs(selected.normal.norm() - 1.0) < 1e-12);
+    const double gap = selected.distance - radius;
     if (!(gap < 0.0)) continue;
 
     const auto& nodes = surface.faces[selected.face];
@@ -139,7 +154,7 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     // k = s m*/dt^2: LS-DYNA SOFT=1 soft-constraint stiffness, with the
     // coupling window as the time step the force is held over.
     const double stiffness = parameters.penalty_scale * effective_mass * inverse_window * inverse_window;
-    const Eigen::Vector3d& n = q.normal;
+    const Eigen::Vector3d& n = selected.normal;
     const Eigen::Vector3d relative_velocity = Eigen::Vector3d(particles.vx[i], particles.vy[i], particles.vz[i]) -
                                               surface_velocity;  // v_rel = v_p - sum N_a v_a
     const double normal_velocity = relative_velocity.dot(n);

@@ -24,13 +24,15 @@ struct ReferenceContact {
   double xi = 0.0, eta = 0.0, gap = 0.0;
 };
 
-// All-pairs reference of the face selection rule: every face is projected;
-// keep the inside projection with d = (p - x_c).n in [-max(r, extent/2), r]
-// and the smallest d, the deepest penetration (lower index on ties); contact
-// when d - r < 0.
+// All-pairs reference of the face selection rule (penalty_contact.cpp):
+// every face is projected. A centre behind the surface takes the inside
+// projection with the deepest d = (p - x_c).n in [-max(r, extent/2), 0);
+// otherwise the nearest point within r over the inside projections with
+// d >= 0 and the clamped ones (edges, corners) with d >= 0 (lower index on
+// ties); contact when that distance - r < 0.
 ReferenceContact brute_force_contact(const SurfaceInterface& s, const Eigen::Vector3d& p, double radius) {
-  ReferenceContact best;
-  double best_d = std::numeric_limits<double>::infinity();
+  ReferenceContact behind, front;
+  double behind_d = std::numeric_limits<double>::infinity(), front_d = behind_d;
   for (int f = 0; f < static_cast<int>(s.face_count()); ++f) {
     QuadCorners c;
     for (int a = 0; a < 4; ++a) {
@@ -39,12 +41,21 @@ ReferenceContact brute_force_contact(const SurfaceInterface& s, const Eigen::Vec
     }
     const QuadProjection q = project_onto_bilinear_quad(c, p);
     const double d = q.signed_distance;
-    if (!q.inside || d < -std::max(radius, 0.5 * bilinear_quad_extent(c)) || d > radius) continue;
-    if (d < best_d) {
-      best_d = d;
-      best = {f, q.xi, q.eta, d - radius};
+    if (q.inside && d < 0.0) {
+      if (d >= -std::max(radius, 0.5 * bilinear_quad_extent(c)) && d < behind_d) {
+        behind_d = d;
+        behind = {f, q.xi, q.eta, d - radius};
+      }
+      continue;
+    }
+    if (d < 0.0) continue;
+    const double distance = q.inside ? d : (p - q.point).norm();
+    if (distance <= radius && distance < front_d) {
+      front_d = distance;
+      front = {f, q.xi, q.eta, distance - radius};
     }
   }
+  ReferenceContact best = behind.face >= 0 ? behind : front;
   if (best.face >= 0 && !(best.gap < 0.0)) best.face = -1;
   return best;
 }
@@ -67,7 +78,7 @@ TEST(FaceHash, SpatialHashFindsTheSameContactsAsBruteForce) {
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const Eigen::Vector3d p(particles.x[i], particles.y[i], particles.z[i]);
     const ReferenceContact expected = brute_force_contact(surface, p, particles.radius[i]);
-    ASSERT_EQ(r.particle_face[i], expected.face) << "particle " << i;
+    ASSERT_EQ(r.particle_face[i], expected.face) << "particle " << i << " p " << p.transpose() << " r " << particles.radius[i] << " gap " << expected.gap << " xi " << expected.xi << " eta " << expected.eta;
     if (expected.face < 0) continue;
     ++reference_pairs;
     EXPECT_NEAR(r.particle_xi[i], expected.xi, 1e-14);

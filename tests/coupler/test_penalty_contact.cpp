@@ -262,6 +262,45 @@ TEST(PenaltyContact, InAConcaveCreaseTheDeeperPenetrationIsResisted) {
   EXPECT_LE((particle_force(r, 0) - expected).norm(), 1e-12 * expected.norm());
 }
 
+TEST(PenaltyContact, OverAConvexRidgeTheGapIsTheDistanceToTheRidge) {
+  // Reference: a ridge (two faces meeting at x = 0, each falling 20 degrees
+  // from it); a particle right above the ridge line projects beyond both
+  // faces' edges, so its nearest surface point is on the ridge and the gap
+  // is its height above it minus r, the normal straight up (the closest
+  // point of a sphere's centre on the surface). Tolerance 1e-12 relative.
+  const double slope = std::tan(20.0 * M_PI / 180.0), radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
+  SurfaceInterface s;
+  const double xs[6] = {-1, -1, 0, 0, 1, 1}, ys[6] = {-1, 1, -1, 1, -1, 1};
+  for (int a = 0; a < 6; ++a) {
+    s.x.push_back(xs[a]);
+    s.y.push_back(ys[a]);
+    s.z.push_back(-slope * std::abs(xs[a]));
+    s.vx.push_back(0.0);
+    s.vy.push_back(0.0);
+    s.vz.push_back(0.0);
+    s.mass.push_back(1.0);
+  }
+  s.faces.push_back({0, 2, 3, 1});
+  s.faces.push_back({2, 4, 5, 3});
+  const double height = 0.6 * radius;
+  ParticleInterface particle;
+  add_particle(particle, {0.0, 0.1, height}, Eigen::Vector3d::Zero(), mass, radius);
+  PenaltyContact contact;
+  const ContactResult& r = contact.compute(particle, s, {scale, 0.0, 0.0}, window);
+  const double k = scale * mass / (window * window);
+  ASSERT_EQ(r.active_pairs, 1);
+  const Eigen::Vector3d expected = k * (radius - height) * Eigen::Vector3d::UnitZ();
+  EXPECT_LE((particle_force(r, 0) - expected).norm(), 1e-12 * expected.norm());
+  // Beside the ridge, over the left face, the face's own normal applies.
+  particle.x[0] = -0.2;
+  particle.z[0] = -slope * 0.2 + height * std::sqrt(1 + slope * slope);
+  const ContactResult& r2 = contact.compute(particle, s, {scale, 0.0, 0.0}, window);
+  ASSERT_EQ(r2.active_pairs, 1);
+  const Eigen::Vector3d n_left = Eigen::Vector3d(-slope, 0.0, 1.0).normalized();
+  const Eigen::Vector3d expected2 = k * (radius - height) * n_left;
+  EXPECT_LE((particle_force(r2, 0) - expected2).norm(), 1e-9 * expected2.norm());
+}
+
 TEST(PenaltyContact, StabilityLimitIsTwoOverOmega) {
   // Reference: dt_crit = 2 sqrt(m/k); with k = s m/dt^2 this is dt 2/sqrt(s).
   // Tolerance 1e-14 relative.
