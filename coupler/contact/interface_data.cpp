@@ -67,6 +67,9 @@ void validate(const ParticleInterface& p) {
   require_values(p.vz, Bound::kFinite, s, "vz");
   require_values(p.mass, Bound::kPositive, s, "mass");
   require_values(p.radius, Bound::kNonNegative, s, "radius");
+  if (!p.id.empty() && p.id.size() != n)
+    throw std::invalid_argument(std::string(s) + ".id has " + std::to_string(p.id.size()) + " entries, expected 0 or " +
+                                std::to_string(n) + " (one per particle)");
 }
 
 void validate(const SurfaceInterface& surface) {

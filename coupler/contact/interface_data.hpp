@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace awj::coupler {
@@ -14,6 +15,10 @@ struct ParticleInterface {
   std::vector<double> vx, vy, vz;  // velocity (m/s)
   std::vector<double> mass;        // kg, > 0
   std::vector<double> radius;      // contact radius (m), >= 0
+  // Optional, one per particle, unique: lets the contact follow a particle
+  // from window to window (PenaltyContact's ignored penetration). Empty:
+  // every window stands alone.
+  std::vector<std::int64_t> id;
 
   std::size_t size() const { return x.size(); }
 };

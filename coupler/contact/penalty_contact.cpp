@@ -109,6 +109,7 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
   hash_.build(predicted_surface_, max_radius);
 
   find_and_resolve_contacts(predicted_particles_, predicted_surface_, parameters, window);
+  carry_penetrations(predicted_particles_);
   scatter_reactions(predicted_surface_);
   return result_;
 }
@@ -116,7 +117,7 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
 void PenaltyContact::resize_buffers(std::size_t particle_count, std::size_t node_count) {
   // assign() keeps capacity, so steady-state windows do not allocate.
   for (auto* v : {&result_.particle_fx, &result_.particle_fy, &result_.particle_fz, &result_.particle_xi,
-                  &result_.particle_eta, &normal_force_, &energy_})
+                  &result_.particle_eta, &normal_force_, &energy_, &penetration_, &ignored_})
     v->assign(particle_count, 0.0);
   result_.particle_face.assign(particle_count, -1);
   for (auto* v : {&result_.node_fx, &result_.node_fy, &result_.node_fz}) v->assign(node_count, 0.0);
@@ -126,6 +127,7 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
                                                const ContactParameters& parameters, double window) {
   const std::int64_t count = static_cast<std::int64_t>(particles.size());
   const double inverse_window = 1.0 / window;
+  const bool track = !particles.id.empty();
 
   // Each iteration writes only its own particle's slots: no locks, no atomics.
 #pragma omp parallel for schedule(dynamic, 256)
@@ -139,8 +141,8 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     // penetration check l = n.(t - c); LS-DYNA Theory Manual, contact chapter).
     const QuadProjection& q = selected.projection;
     assert(std::abs(selected.normal.norm() - 1.0) < 1e-12);
-    const double gap = selected.distance - radius;
-    if (!(gap < 0.0)) continue;
+    const double penetration = radius - selected.distance;
+    if (!(penetration > 0.0)) continue;
 
     const auto& nodes = surface.faces[selected.face];
     const auto shape = bilinear_shape_functions(q.xi, q.eta);
@@ -158,6 +160,24 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     const Eigen::Vector3d relative_velocity = Eigen::Vector3d(particles.vx[i], particles.vy[i], particles.vz[i]) -
                                               surface_velocity;  // v_rel = v_p - sum N_a v_a
     const double normal_velocity = relative_velocity.dot(n);
+
+    // What of the penetration is ignored (penalty_contact.hpp, carried_):
+    // it may grow by what the particle closes in a window (twice, for the
+    // acceleration within it) since the last one; any more is ignored, and
+    // the ignored part shrinks as the particle backs out.
+    double ignored = 0.0;
+    if (track) {
+      const auto last = std::lower_bound(carried_.begin(), carried_.end(), particles.id[i],
+                                         [](const Carried& c, std::int64_t id) { return c.id < id; });
+      const bool was = last != carried_.end() && last->id == particles.id[i];
+      const double before = was ? last->penetration : 0.0, ignored_before = was ? last->ignored : 0.0;
+      const double allowed = 2.0 * std::max(0.0, -normal_velocity) * window + 1e-3 * radius;
+      ignored = std::min(ignored_before + std::max(0.0, penetration - before - allowed), penetration);
+      penetration_[i] = penetration;
+      ignored_[i] = ignored;
+    }
+    const double gap = ignored - penetration;  // effective signed gap, < 0 in contact
+    if (!(gap < 0.0)) continue;
 
     // f_n = k(-g) - c v_n with c = 2 zeta sqrt(k m*) (LS-DYNA Theory Manual,
     // contact damping VDC as a fraction of critical), clipped at zero so the
@@ -187,6 +207,15 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     normal_force_[i] = normal_force;
     energy_[i] = 0.5 * stiffness * gap * gap;  // penalty energy 1/2 k g^2
   }
+}
+
+void PenaltyContact::carry_penetrations(const ParticleInterface& particles) {
+  carried_next_.clear();
+  if (!particles.id.empty())
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      if (penetration_[i] > 0.0) carried_next_.push_back({particles.id[i], penetration_[i], ignored_[i]});
+  std::sort(carried_next_.begin(), carried_next_.end(), [](const Carried& a, const Carried& b) { return a.id < b.id; });
+  carried_.swap(carried_next_);
 }
 
 void PenaltyContact::scatter_reactions(const SurfaceInterface& surface) {

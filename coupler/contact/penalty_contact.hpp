@@ -3,6 +3,7 @@
 // Hallquist, Goudreau & Benson 1985, CMAME 51:107): SPH particles are the
 // slave nodes, the target's exterior quads the master segments.
 
+#include <cstdint>
 #include <vector>
 
 #include "coupler/contact/contact_result.hpp"
@@ -35,12 +36,24 @@ class PenaltyContact {
   void resize_buffers(std::size_t particle_count, std::size_t node_count);
   void find_and_resolve_contacts(const ParticleInterface& particles, const SurfaceInterface& surface,
                                  const ContactParameters& parameters, double window);
+  void carry_penetrations(const ParticleInterface& particles);
   void scatter_reactions(const SurfaceInterface& surface);
 
   FaceHash hash_;
   // Both sides moved to mid-window; buffers reused from window to window.
   ParticleInterface predicted_particles_;
   SurfaceInterface predicted_surface_;
+  // Penetration a particle (by id) had at the last window, and the part of
+  // it that is ignored: a penetration that appears faster than the particle
+  // approaches the surface (a face exposed by erosion under it, a particle
+  // arriving already inside) is not pushed back, like LS-DYNA's IGNORE
+  // option for initial penetrations; only what it penetrates further is.
+  struct Carried {
+    std::int64_t id;
+    double penetration, ignored;
+  };
+  std::vector<Carried> carried_, carried_next_;  // sorted by id
+  std::vector<double> penetration_, ignored_;     // per particle of this window
   ContactResult result_;
   // Per particle, written by the parallel pass and summed by the serial one.
   std::vector<double> normal_force_;

@@ -37,6 +37,7 @@ void particles_from_wire(const wire::ParticleState& s, ParticleInterface& out) {
   split3(s.velocity(), out.vx, out.vy, out.vz);
   out.mass.assign(s.mass().begin(), s.mass().end());
   out.radius.assign(s.radius().begin(), s.radius().end());
+  out.id.assign(s.id().begin(), s.id().end());
 }
 
 void SurfaceFromWire::update(const wire::SurfaceState& s, SurfaceInterface& out) {

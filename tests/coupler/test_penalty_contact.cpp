@@ -301,6 +301,42 @@ TEST(PenaltyContact, OverAConvexRidgeTheGapIsTheDistanceToTheRidge) {
   EXPECT_LE((particle_force(r2, 0) - expected2).norm(), 1e-9 * expected2.norm());
 }
 
+TEST(PenaltyContact, APenetrationThatAppearsFasterThanTheParticleApproachesIsIgnored) {
+  // Reference: LS-DYNA's IGNORE option for initial penetrations (Theory
+  // Manual, contact chapter): a particle found inside without having
+  // approached (as under a face that erosion has just exposed) is not
+  // pushed out; what it penetrates further is resisted as usual, k times the
+  // further penetration. Penetration may grow by twice what the particle
+  // closes in a window plus 1e-3 r before any is ignored. Tolerance 1e-12
+  // relative.
+  const double radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4, depth = 0.6 * radius;
+  const double allowance = 1e-3 * radius;
+  const SurfaceInterface surface = flat_square_face(1.0);
+  ParticleInterface particle;
+  add_particle(particle, {0.1, 0.2, radius - depth}, Eigen::Vector3d::Zero(), mass, radius);
+  particle.id = {7};
+  PenaltyContact contact;
+  const double k = scale * mass / (window * window);
+  auto force = [&] { return contact.compute(particle, surface, {scale, 0.0, 0.0}, window).particle_fz[0]; };
+  EXPECT_NEAR(force(), k * allowance, 1e-12 * k * allowance);
+  // Pushed a little further in, at rest: within the allowance, resisted.
+  const double further = 0.5 * allowance;
+  particle.z[0] -= further;
+  EXPECT_NEAR(force(), k * (allowance + further), 1e-12 * k * allowance);
+  // Approaching at 1 m/s: it closes 1e-4 m per window and is resisted for it
+  // (at its mid-window position, half a window further).
+  particle.vz[0] = -1.0;
+  const double closed = 1.0 * window;
+  particle.z[0] -= closed;
+  const double expected = k * (allowance + further + closed + 0.5 * window * 1.0);
+  EXPECT_NEAR(force(), expected, 1e-12 * expected);
+  // Without ids every window stands alone: the whole penetration is pushed back.
+  particle.id.clear();
+  particle.vz[0] = 0.0;
+  const double whole = depth + further + closed;
+  EXPECT_NEAR(force(), k * whole, 1e-12 * k * whole);
+}
+
 TEST(PenaltyContact, StabilityLimitIsTwoOverOmega) {
   // Reference: dt_crit = 2 sqrt(m/k); with k = s m/dt^2 this is dt 2/sqrt(s).
   // Tolerance 1e-14 relative.
