@@ -149,7 +149,7 @@ wall=$(value "$out/coupler_summary.json" wall_seconds)
 depth=$(value "$out/fem_solver_summary.json" penetration_depth)
 volume=$(value "$out/fem_solver_summary.json" eroded_volume)
 error=$(value "$out/coupler_summary.json" relative_error)
-line="run_coupled.sh: done in ${wall:-?} s"
+line="run_coupled.sh: done in $(awk -v w="${wall:-0}" 'BEGIN { printf "%.1f", w }') s"
 [[ -n $depth ]] && line+=$(awk -v d="$depth" 'BEGIN { printf ", depth of penetration %.4g mm", 1e3 * d }')
 [[ -n $volume ]] && line+=$(awk -v v="$volume" 'BEGIN { printf ", eroded volume %.4g mm^3", 1e9 * v }')
 [[ -n $error ]] && line+=$(awk -v e="$error" 'BEGIN { printf ", energy balance error %.2f %% of the jet kinetic energy lost", 100 * e }')

@@ -4,7 +4,9 @@
 // its table and plots. One sweep serves every check, so this is one test.
 // References and tolerances (the acceptance bounds):
 // - the coupled energy balance of the 100 MPa run closes within 5 % of the
-//   jet's kinetic energy lost (coupler/coupling/energy_balance.hpp);
+//   jet's kinetic energy lost (coupler/coupling/energy_balance.hpp), and the
+//   contact, a passive interface, takes energy rather than making it: its
+//   energy is above -5 % of the same;
 // - the momentum the jet lost, from the particles' velocities (and what left
 //   the region), equals the time integral of the contact force the coupler
 //   reports within 1 % (Newton's third law: the coupler hands both sides
@@ -75,6 +77,7 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   EXPECT_GE(eroded, 1);
   ASSERT_GT(lost, 0);
   EXPECT_LT(std::abs(residual) / lost, kEnergyTolerance);
+  EXPECT_GT(contact / lost, -kEnergyTolerance);
 
   const auto p0 = json_numbers(p100 + "/sph_solver_summary.json", "momentum_initial");
   const auto p1 = json_numbers(p100 + "/sph_solver_summary.json", "momentum_final");
