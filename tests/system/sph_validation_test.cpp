@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <numbers>
 #include <vector>
 
@@ -16,6 +18,18 @@ namespace {
 
 Result run_sph_alone(const std::string& case_file, const std::string& out) {
   return run("cd " + out + " && '" + std::string(AWJ_BIN_DIR) + "/sph_solver' --case " + case_file);
+}
+
+// The mean normal force of the water on wall 0 over [t0, end]: the change of
+// the wall's impulse on the water (+z) over that time, with the sign turned.
+double mean_wall_force(const std::string& out, double t0) {
+  const auto history = read_csv(out + "/sph_history.csv");
+  const std::vector<double>& t = history.at("time");
+  const std::vector<double>& impulse = history.at("wall0_impulse_z");
+  const std::size_t i0 = std::lower_bound(t.begin(), t.end(), t0 - 1e-12) - t.begin();
+  EXPECT_LT(i0 + 1, t.size());
+  if (i0 + 1 >= t.size()) return NAN;
+  return (impulse.back() - impulse[i0]) / (t.back() - t[i0]);
 }
 
 // Hydrostatic column (Adami et al. 2012, sect. 6): after settling, the
@@ -67,17 +81,52 @@ TEST(JetOnWall, SteadyNormalForceIsTheMomentumFlux) {
   const std::string out = fresh_out_dir("jet_on_wall");
   const Result r = run_sph_alone(case_file, out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const auto history = read_csv(out + "/sph_history.csv");
-  const std::vector<double>& t = history.at("time");
-  const std::vector<double>& impulse = history.at("wall0_impulse_z");
-  const double t0 = 0.5 * c.end_time();
-  const std::size_t i0 = std::lower_bound(t.begin(), t.end(), t0 - 1e-12) - t.begin();
-  ASSERT_LT(i0 + 1, t.size());
-  // The impulse is the wall's on the water (+z); the water's on the wall is its opposite.
-  const double force = (impulse.back() - impulse[i0]) / (t.back() - t[i0]);
-  std::printf("mean normal force on the wall over [%.3g, %.3g] s: %.5g N, rho A v^2 = %.5g N (%+.2f %%)\n", t[i0],
-              t.back(), force, rho_a_v2, 100 * (force / rho_a_v2 - 1));
+  const double force = mean_wall_force(out, 0.5 * c.end_time());
+  std::printf("mean normal force on the wall over the second half of the run: %.5g N, rho A v^2 = %.5g N (%+.2f %%)\n",
+              force, rho_a_v2, 100 * (force / rho_a_v2 - 1));
   EXPECT_NEAR(force, rho_a_v2, kTolerance * rho_a_v2);
+}
+
+// The same scene at D/6, D/8 and D/10 (inlet and wall spacing together):
+// the error of the force against rho A v^2 must fall at each refinement. The
+// observed order log(e_coarse / e_fine) / log(h_coarse / h_fine) of each
+// pair is printed. (At D/4 and D/5 the stagnation region reaches the inlet,
+// 1.5 mm = 6 and 7.5 spacings above the wall, and the run is not a jet on a
+// wall any more.)
+TEST(JetOnWall, ForceErrorFallsAsTheResolutionIsRefined) {
+  const std::string base_file = source_path("cases/jet_on_wall.textproto");
+  const cases::Case c = protocol::load_case(base_file);
+  const auto& inlet = c.sph().inlet(0);
+  const double rho_a_v2 = c.sph().water().eos().rho0() * std::numbers::pi / 4 * inlet.diameter() * inlet.diameter() *
+                          inlet.speed() * inlet.speed();
+  const std::string base = read_text(base_file);
+  const std::string spacing_field = "spacing: 0.125e-3";  // D/8, inlet and wall
+  const int per_diameter[] = {6, 8, 10};
+  std::vector<double> error;
+  for (int n : per_diameter) {
+    std::string text = base;
+    char spacing[64];
+    std::snprintf(spacing, sizeof spacing, "spacing: %.17g", inlet.diameter() / n);
+    int replaced = 0;
+    for (std::size_t at = text.find(spacing_field); at != std::string::npos; at = text.find(spacing_field, at)) {
+      text.replace(at, spacing_field.size(), spacing);
+      ++replaced;
+    }
+    ASSERT_EQ(replaced, 2) << "cases/jet_on_wall.textproto must give the inlet and the wall " << spacing_field;
+    const std::string out = fresh_out_dir("jet_on_wall_d" + std::to_string(n));
+    const std::string case_file = out + "/jet_on_wall_d" + std::to_string(n) + ".textproto";
+    std::ofstream(case_file) << text;
+    const Result r = run_sph_alone(case_file, out);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    error.push_back(std::abs(mean_wall_force(out, 0.5 * c.end_time()) / rho_a_v2 - 1));
+    std::printf("D/%d: force error %.3f %%\n", n, 100 * error.back());
+  }
+  for (std::size_t k = 1; k < error.size(); ++k) {
+    const double order = std::log(error[k - 1] / error[k]) /
+                         std::log(static_cast<double>(per_diameter[k]) / per_diameter[k - 1]);
+    std::printf("D/%d -> D/%d: observed order %.2f\n", per_diameter[k - 1], per_diameter[k], order);
+    EXPECT_LT(error[k], error[k - 1]) << "D/" << per_diameter[k];
+  }
 }
 
 // Dam break, Martin & Moyce (1952), column of width a and height 2a: the
