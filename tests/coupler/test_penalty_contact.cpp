@@ -220,15 +220,11 @@ TEST(PenaltyContact, ForceAtMidWindowBouncesAParticleElastically) {
   EXPECT_NEAR(particle.vz[0] / speed, 1.0, kRestitutionTolerance);
 }
 
-TEST(PenaltyContact, InAConcaveCreaseTheDeeperPenetrationIsResisted) {
-  // Reference: in a V-shaped crease (two faces meeting at x = 0, each rising
-  // 20 degrees from it) a particle just left of the crease touches both
-  // faces; the force is k times the deeper penetration, along that face's
-  // normal (deepest-segment search, penalty_contact.cpp). The least
-  // penetrated face would be the left one here. Tolerance 1e-12 relative.
-  const double slope = std::tan(20.0 * M_PI / 180.0), radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
+// Two unit-wide faces meeting along x = 0, at rest: z = slope |x|, a crease
+// (slope > 0) or a ridge (slope < 0). Nodes 0,1 on x = -1, 2,3 on x = 0,
+// 4,5 on x = 1; face 0 on the left, face 1 on the right, normals upward.
+SurfaceInterface two_faces_meeting_at_x0(double slope) {
   SurfaceInterface s;
-  // Nodes: 0,1 on the left edge (x = -1), 2,3 on the crease (x = 0), 4,5 on the right edge (x = 1).
   const double xs[6] = {-1, -1, 0, 0, 1, 1}, ys[6] = {-1, 1, -1, 1, -1, 1};
   for (int a = 0; a < 6; ++a) {
     s.x.push_back(xs[a]);
@@ -239,8 +235,19 @@ TEST(PenaltyContact, InAConcaveCreaseTheDeeperPenetrationIsResisted) {
     s.vz.push_back(0.0);
     s.mass.push_back(1.0);
   }
-  s.faces.push_back({0, 2, 3, 1});  // left face, normal up and toward the crease
-  s.faces.push_back({2, 4, 5, 3});  // right face
+  s.faces.push_back({0, 2, 3, 1});
+  s.faces.push_back({2, 4, 5, 3});
+  return s;
+}
+
+TEST(PenaltyContact, InAConcaveCreaseTheDeeperPenetrationIsResisted) {
+  // Reference: in a V-shaped crease (two faces meeting at x = 0, each rising
+  // 20 degrees from it) a particle just left of the crease touches both
+  // faces; the force is k times the deeper penetration, along that face's
+  // normal (deepest-segment search, penalty_contact.cpp). The least
+  // penetrated face would be the left one here. Tolerance 1e-12 relative.
+  const double slope = std::tan(20.0 * M_PI / 180.0), radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
+  const SurfaceInterface s = two_faces_meeting_at_x0(slope);
   const Eigen::Vector3d n_left = Eigen::Vector3d(slope, 0.0, 1.0).normalized();
   const Eigen::Vector3d n_right = Eigen::Vector3d(-slope, 0.0, 1.0).normalized();
   // 0.6 r in front of the left face at x = -0.005: the point itself lies just
@@ -269,19 +276,7 @@ TEST(PenaltyContact, OverAConvexRidgeTheGapIsTheDistanceToTheRidge) {
   // is its height above it minus r, the normal straight up (the closest
   // point of a sphere's centre on the surface). Tolerance 1e-12 relative.
   const double slope = std::tan(20.0 * M_PI / 180.0), radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
-  SurfaceInterface s;
-  const double xs[6] = {-1, -1, 0, 0, 1, 1}, ys[6] = {-1, 1, -1, 1, -1, 1};
-  for (int a = 0; a < 6; ++a) {
-    s.x.push_back(xs[a]);
-    s.y.push_back(ys[a]);
-    s.z.push_back(-slope * std::abs(xs[a]));
-    s.vx.push_back(0.0);
-    s.vy.push_back(0.0);
-    s.vz.push_back(0.0);
-    s.mass.push_back(1.0);
-  }
-  s.faces.push_back({0, 2, 3, 1});
-  s.faces.push_back({2, 4, 5, 3});
+  const SurfaceInterface s = two_faces_meeting_at_x0(-slope);
   const double height = 0.6 * radius;
   ParticleInterface particle;
   add_particle(particle, {0.0, 0.1, height}, Eigen::Vector3d::Zero(), mass, radius);
