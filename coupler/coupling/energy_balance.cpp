@@ -15,9 +15,7 @@ void CoupledEnergyBalance::record(const EnergyAccount& jet, const EnergyAccount&
 }
 
 double CoupledEnergyBalance::jet_kinetic_energy_lost() const {
-  // Removed material counts as kept: it left the region, it was not lost to
-  // the target (dissipated holds its kinetic and internal energy).
-  return jet0_.kinetic + jet_.supplied - jet_.kinetic - (jet_.dissipated - jet0_.dissipated);
+  return jet0_.kinetic + (jet_.supplied - jet0_.supplied) - jet_.kinetic;
 }
 
 double CoupledEnergyBalance::residual() const {

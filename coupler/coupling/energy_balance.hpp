@@ -27,7 +27,9 @@ class CoupledEnergyBalance {
   void record(const EnergyAccount& jet, const EnergyAccount& target);
   bool started() const { return started_; }
 
-  /// K0 + supplied - K - (what was removed): the jet's kinetic energy lost.
+  /// K0 + supplied - K: the kinetic energy the jet no longer has, given to
+  /// the target and the interface, turned into its own heat, or carried out
+  /// of its region by removed particles (part of `dissipated`).
   double jet_kinetic_energy_lost() const;
   /// Change of the jet's internal energy (compression and viscous heat).
   double jet_internal_energy_gained() const { return jet_.internal - jet0_.internal; }

@@ -38,9 +38,9 @@ TEST(CoupledEnergyBalance, ResidualIsTheSumOfTheParticipantsOwnErrors) {
   const EnergyAccount target{0.1, 0.19, 0.3, 0.0, 0.3, 0.3};
   b.record(jet, target);
   EXPECT_NEAR(b.residual(), 0.02 - 0.01, kRoundOff);
-  // Kinetic energy lost: 1.0 + 0.1 supplied - 0.62 - 0.2 removed = 0.28 J.
-  EXPECT_NEAR(b.jet_kinetic_energy_lost(), 0.28, kRoundOff);
-  EXPECT_NEAR(b.relative_error(), 0.01 / 0.28, 1e-14);
+  // Kinetic energy lost (what left the region included): 1.0 + 0.1 supplied - 0.62 = 0.48 J.
+  EXPECT_NEAR(b.jet_kinetic_energy_lost(), 0.48, kRoundOff);
+  EXPECT_NEAR(b.relative_error(), 0.01 / 0.48, 1e-14);
   EXPECT_NEAR(b.contact_energy(), 0.0, kRoundOff);
 }
 
