@@ -58,6 +58,14 @@ double depth_along_line(const Nodes& nodes, const std::vector<std::array<int, 4>
     const Vec corner[4] = {position(nodes, f[0]), position(nodes, f[1]), position(nodes, f[2]),
                            position(nodes, f[3])};
     const Vec centroid = 0.25 * (corner[0] + corner[1] + corner[2] + corner[3]);
+    // The four triangles lie in the sphere about the centroid through the
+    // farthest corner: a line that passes outside it meets none of them
+    // (most faces, checked for the price of five dot products).
+    double radius2 = 0;
+    for (const Vec& c : corner) radius2 = std::max(radius2, (c - centroid).squaredNorm());
+    const Vec to_centroid = centroid - entry;
+    const double along = to_centroid.dot(direction);
+    if (to_centroid.squaredNorm() - along * along > radius2 * (1 + 1e-6)) continue;
     for (int k = 0; k < 4; ++k) {
       double s = 0;
       if (meets_triangle(entry, direction, corner[k], corner[(k + 1) % 4], centroid, s)) first = std::min(first, s);

@@ -272,9 +272,7 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
     r.set("eroded_momentum", std::vector<double>{pe.x(), pe.y(), pe.z()});
     r.set("eroded_volume", eroded_volume());
     if (probe_) {
-      depth_ = depth_along_line(solver_->nodes(), solver_->surface_faces(), probe_->entry, probe_->direction,
-                                through_depth_);
-      depth_max_ = std::max(depth_max_, depth_);
+      // depth_ is that of the last history row, at the final time.
       r.set("penetration_depth", depth_);
       r.set("penetration_depth_max", depth_max_);
     }
