@@ -52,6 +52,18 @@ void gather_corners(const std::array<int, 8>& element, const double* x, const do
   }
 }
 
+// Half kick of node k: a = a_int + f_ext / m, v += dt/2 a (the acceleration
+// is kept in n.a* for the wall's work until the step end).
+inline void half_kick_node(Nodes& n, const double* ax_int, const double* ay_int, const double* az_int, int k,
+                           double half, double inv_mass) {
+  n.ax[k] = ax_int[k] + n.fx_ext[k] * inv_mass;
+  n.ay[k] = ay_int[k] + n.fy_ext[k] * inv_mass;
+  n.az[k] = az_int[k] + n.fz_ext[k] * inv_mass;
+  n.vx[k] += half * n.ax[k];
+  n.vy[k] += half * n.ay[k];
+  n.vz[k] += half * n.az[k];
+}
+
 }  // namespace
 
 Solver::Solver(const Config& config)
@@ -385,12 +397,7 @@ double Solver::gather_and_kick(double half) {
     // Second half kick: v^{n+1} = v^{n+1/2} + dt/2 a^{n+1}. The external
     // force does the work dt f_ext . v^{n+1/2} over the step.
     external_power += n.fx_ext[k] * n.vx[k] + n.fy_ext[k] * n.vy[k] + n.fz_ext[k] * n.vz[k];
-    n.ax[k] = ax_int_[k] + n.fx_ext[k] * inv_mass;
-    n.ay[k] = ay_int_[k] + n.fy_ext[k] * inv_mass;
-    n.az[k] = az_int_[k] + n.fz_ext[k] * inv_mass;
-    n.vx[k] += half * n.ax[k];
-    n.vy[k] += half * n.ay[k];
-    n.vz[k] += half * n.az[k];
+    half_kick_node(n, ax_int_.data(), ay_int_.data(), az_int_.data(), k, half, inv_mass);
   }
   return external_power;
 }
@@ -407,13 +414,7 @@ double Solver::kick_and_drift(double dt) {
 #pragma omp parallel for reduction(+ : constraint_work) schedule(static) if (count >= kMinParallelLoop)
   for (int k = 0; k < count; ++k) {
     if (!live[k]) continue;
-    const double inv_mass = 1.0 / n.mass[k];
-    n.ax[k] = ax_int_[k] + n.fx_ext[k] * inv_mass;
-    n.ay[k] = ay_int_[k] + n.fy_ext[k] * inv_mass;
-    n.az[k] = az_int_[k] + n.fz_ext[k] * inv_mass;
-    n.vx[k] += half * n.ax[k];
-    n.vy[k] += half * n.ay[k];
-    n.vz[k] += half * n.az[k];
+    half_kick_node(n, ax_int_.data(), ay_int_.data(), az_int_.data(), k, half, 1.0 / n.mass[k]);
     // Prescribed components reset, with the work of their impulse as
     // apply_prescribed_velocity_work books it.
     for (int c = 0; c < 3; ++c) {
