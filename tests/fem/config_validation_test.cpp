@@ -5,18 +5,12 @@
 #include <string>
 
 #include "fem_solver/solver.hpp"
+#include "test_support.hpp"
 
 namespace awj::fem {
 namespace {
 
-std::string rejection(const Config& config) {
-  try {
-    Solver solver(config);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+using test::rejection;
 
 TEST(ConfigValidation, InvalidConfigurationThrowsNamingTheField) {
   Config c;

@@ -21,6 +21,7 @@
 #include "fem_solver/erosion.hpp"
 #include "fem_solver/hex8.hpp"
 #include "fem_solver/solver.hpp"
+#include "test_support.hpp"
 
 namespace awj::fem {
 namespace {
@@ -52,14 +53,7 @@ std::set<Quad> brute_force_exterior(const Solver& solver) {
   return exterior;
 }
 
-std::string rejection(const Config& config) {
-  try {
-    Solver solver(config);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+using test::rejection;
 
 TEST(Erosion, NegativeOrNonFiniteFailureStrainsAreRefusedNamingTheField) {
   for (double bad : {-0.1, std::nan("")}) {

@@ -17,6 +17,7 @@
 #include "fem_solver/elastic_material.hpp"
 #include "fem_solver/plastic_kinematic.hpp"
 #include "fem_solver/solver.hpp"
+#include "test_support.hpp"
 
 namespace awj::fem {
 namespace {
@@ -268,14 +269,7 @@ TEST(PlasticKinematic, CowperSymondsScalesTheYieldStress) {
   }
 }
 
-std::string rejection(const Config& config) {
-  try {
-    Solver solver(config);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "accepted";
-}
+using test::rejection;
 
 TEST(PlasticKinematic, BadValuesOfEachNewFieldAreRefusedNamingTheField) {
   struct Case {

@@ -2,13 +2,27 @@
 // Shared helpers for the FEM unit tests.
 
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Core>
 
 #include "fem_solver/config.hpp"
 #include "fem_solver/hex8.hpp"
+#include "fem_solver/solver.hpp"
 
 namespace awj::fem::test {
+
+// What building a Solver from `config` says: the std::invalid_argument
+// message, or "accepted".
+inline std::string rejection(const Config& config) {
+  try {
+    Solver solver(config);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "accepted";
+}
 
 // A strongly distorted but valid hexahedron: an affine map of the
 // bi-unit cube plus independent corner perturbations.
