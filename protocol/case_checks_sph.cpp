@@ -43,6 +43,54 @@ void check_sph_materials(const Checker& k, const Scope& s) {
   k.number(a, "sound_speed", sound_speed_range(), 9030.0);
   k.number(a, "pressure_cutoff", tension_cutoff(), -1e300);
   k.zero_or_number(a, "particle_diameter", contact_diameter(), 0.0);
+  k.zero_or_number(a, "grain_diameter",
+                   any("m; 0 = SPH particles").physical(kMinGrainDiameter, kMaxGrainDiameter,
+                                                        "waterjet abrasives are grits #220-#16, 0.06-1.2 mm"),
+                   0.0);
+}
+
+// Abrasive grains (sph_solver/grain_forces.cpp) are point particles in the
+// water's kernel: no larger than its smoothing length h (Robinson, Ramaioli &
+// Luding 2014), made in jet columns, outside walls and XSPH.
+void check_grains(const Checker& k, const Scope& s) {
+  if (!k.has(s, "abrasive")) return;
+  const Scope a = k.child(s, "abrasive", false);
+  const double d = dynamic_cast<const cases::AbrasiveMaterial*>(a.msg)->grain_diameter();
+  if (!(d > 0.0)) return;
+  const auto& sph = *dynamic_cast<const cases::SphCase*>(s.msg);
+  const double h_over_spacing = sph.numerics().h_over_spacing();
+  const std::string why = " (sph.abrasive.grain_diameter " + show(d) + " m)";
+  auto smaller_than_h = [&](const Scope& owner, double spacing) {
+    if (spacing * h_over_spacing >= d) return;
+    k.fail(k.line_of(owner, "spacing"), k.dotted(owner, "spacing"), show(spacing),
+           "too fine for the grains" + why + ": a grain must be no larger than the water's smoothing length h = " +
+               show(h_over_spacing) + " x spacing = " + show(spacing * h_over_spacing) +
+               " m. Use a spacing of at least " + show(d / h_over_spacing) + " m, or smaller grains");
+  };
+  for (int i = 0; i < k.count(s, "jet"); ++i) {
+    Scope j = k.element(s, "jet", i);
+    smaller_than_h(j, dynamic_cast<const cases::JetColumn*>(j.msg)->spacing());
+  }
+  if (k.has(s, "cutting")) {
+    Scope c = k.child(s, "cutting", false);
+    const auto& cutting = *dynamic_cast<const cases::CuttingConditions*>(c.msg);
+    if (cutting.form() != cases::CuttingConditions::COLUMN) {
+      k.fail(k.line_of(c, "form"), k.dotted(c, "form"), cases::CuttingConditions::Form_Name(cutting.form()),
+             "inlets do not emit grains" + why + ": use 'form: COLUMN', or leave grain_diameter out");
+    }
+    smaller_than_h(c, cutting.spacing());
+  }
+  if (k.count(s, "inlet") > 0) {
+    k.fail(k.line_of(s, "inlet", 0), k.dotted(s, "inlet"), "", "inlets do not emit grains" + why + ": use jet columns, or leave grain_diameter out");
+  }
+  if (k.count(s, "wall") > 0) {
+    k.fail(k.line_of(s, "wall", 0), k.dotted(s, "wall"), "", "grains do not interact with SPH walls" + why + ": leave the walls or grain_diameter out");
+  }
+  const Scope num = k.child(s, "numerics", false);
+  if (sph.numerics().xsph() > 0.0) {
+    k.fail(k.line_of(num, "xsph"), k.dotted(num, "xsph"), show(sph.numerics().xsph()),
+           "XSPH would move the grains with the water" + why + ": set xsph to 0");
+  }
 }
 
 void check_sph_numerics(const Checker& k, const Scope& s) {
@@ -210,6 +258,7 @@ void check_sph(const Checker& k, const Scope& s) {
   check_inlets(k, s);
   check_cutting(k, s);
   check_sph_scene(k, s);
+  check_grains(k, s);
 }
 
 }  // namespace awj::protocol

@@ -161,10 +161,12 @@ Sph estimate_particles(const cases::Case& c, CaseEstimate& e) {
     add(e, "sph.wall[" + std::to_string(i) + "]: wall particles", "sph.wall[" + std::to_string(i) + "].spacing", count,
         kBytesPerWallParticle);
   }
-  // Contact radius: particle_diameter / 2, or half the lattice spacing.
-  const double d = std::min(s.water().particle_diameter() > 0 ? s.water().particle_diameter() : out.min_spacing,
-                            s.has_abrasive() && s.abrasive().particle_diameter() > 0 ? s.abrasive().particle_diameter()
-                                                                                    : out.min_spacing);
+  // Contact radius: particle_diameter / 2, or half the lattice spacing; a grain's is its own.
+  const bool grains = s.has_abrasive() && s.abrasive().grain_diameter() > 0;
+  const double abrasive_d = grains ? s.abrasive().grain_diameter()
+                            : s.has_abrasive() && s.abrasive().particle_diameter() > 0 ? s.abrasive().particle_diameter()
+                                                                                       : out.min_spacing;
+  const double d = std::min(s.water().particle_diameter() > 0 ? s.water().particle_diameter() : out.min_spacing, abrasive_d);
   out.min_radius = d / 2;
   return out;
 }
@@ -174,7 +176,8 @@ Sph estimate_particles(const cases::Case& c, CaseEstimate& e) {
 // the fastest sound and the fastest particle.
 double sph_step(const cases::SphCase& s, const Sph& p, double extra_speed) {
   double c = s.water().eos().c0();
-  if (s.has_abrasive()) c = std::max(c, s.abrasive().sound_speed());
+  // Grains have no sound speed (sph_solver/material_eos.hpp).
+  if (s.has_abrasive() && !(s.abrasive().grain_diameter() > 0)) c = std::max(c, s.abrasive().sound_speed());
   const double h = s.numerics().h_over_spacing() * p.min_spacing;
   double limit = h / (c + p.max_speed + extra_speed);
   const double g = norm(s.gravity());

@@ -28,6 +28,11 @@ inline constexpr double kMaxLength = 100;
 // A contact diameter beyond 0.1 m is no particle's (the coarsest lattice
 // here is the 10 mm of the hydrostatic column).
 inline constexpr double kMaxParticleDiameter = 0.1;
+// Abrasive grits for waterjet cutting run from #220 (about 0.06 mm) to #16
+// (about 1.2 mm; Momber & Kovacevic 1998, ch. 3, garnet size classes): a grain
+// diameter outside 10 um - 2 mm is no cutting abrasive's.
+inline constexpr double kMinGrainDiameter = 1e-5;
+inline constexpr double kMaxGrainDiameter = 2e-3;
 
 // --- speeds (m/s)
 // The fastest waterjets (pumps of 700 MPa) leave at about 1.2 km/s

@@ -7,6 +7,7 @@ add_library(sph_physics STATIC
   fluid_dynamics.cpp
   fluid_pair_terms.cpp
   surface_mirror.cpp
+  grain_forces.cpp
   time_step.cpp
   jet_generator.cpp
   jet_conditions.cpp

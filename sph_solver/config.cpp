@@ -68,6 +68,30 @@ void validate_material(const FluidMaterial& m, const std::string& field) {
   }
   if (std::isnan(m.pressure_cutoff)) reject(field + ".pressure_cutoff", m.pressure_cutoff, "must not be NaN");
   require_non_negative(field + ".particle_diameter", m.particle_diameter);
+  require_non_negative(field + ".grain_diameter", m.grain_diameter);
+}
+
+// What the grain model (grain_forces.cpp) is made for: grains smaller than
+// the water's smoothing length, which the kernel averages over (the
+// point-particle assumption of SPH-DEM, Robinson, Ramaioli & Luding 2014,
+// Int. J. Multiphase Flow 59:121), carried by the water of jet columns.
+void validate_grains(const Config& config) {
+  if (config.materials[kWater].is_grain())
+    reject("materials[0].grain_diameter", config.materials[kWater].grain_diameter, "the water cannot be grains");
+  if (!config.has_grains()) return;
+  const double d = config.materials[kAbrasive].grain_diameter;
+  if (!config.walls.empty()) reject("walls.size()", static_cast<double>(config.walls.size()), "grains do not interact with walls: no walls with abrasive grains");
+  if (!config.inlets.empty()) reject("inlets.size()", static_cast<double>(config.inlets.size()), "inlets do not emit grains: use jet columns with abrasive grains");
+  if (config.numerics.xsph > 0.0) reject("numerics.xsph", config.numerics.xsph, "must be 0 with abrasive grains");
+  for (std::size_t j = 0; j < config.jets.size(); ++j) {
+    const double h = config.numerics.h_over_spacing * config.jets[j].spacing;
+    if (d > h) reject("jets[" + std::to_string(j) + "].spacing * h_over_spacing", h, "must be at least the grain diameter");
+  }
+  for (std::size_t b = 0; b < config.blocks.size(); ++b) {
+    const double h = config.numerics.h_over_spacing * config.blocks[b].spacing;
+    if (d > h) reject("blocks[" + std::to_string(b) + "].spacing * h_over_spacing", h, "must be at least the grain diameter");
+    if (config.blocks[b].material == kAbrasive) reject("blocks[" + std::to_string(b) + "].material", kAbrasive, "a block cannot be made of grains");
+  }
 }
 
 void validate_material_code(const Config& config, const std::string& field, double code) {
@@ -146,6 +170,7 @@ void validate_config(const Config& config) {
     if (inlet.abrasive_mass_flow > 0.0 && !config.has_abrasive()) reject(field + ".abrasive_mass_flow", inlet.abrasive_mass_flow, "needs an abrasive material");
     if (std::isnan(inlet.stop_time)) reject(field + ".stop_time", inlet.stop_time, "must not be NaN");
   }
+  validate_grains(config);
   if (config.region.enabled) {
     validate_vector("region.lo", config.region.lo);
     validate_vector("region.hi", config.region.hi);

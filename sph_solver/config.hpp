@@ -51,7 +51,13 @@ struct FluidMaterial {
   double pressure_cutoff = -1e300;
   /// Contact diameter of one particle [m]; 0 = the lattice spacing it was made with.
   double particle_diameter = 0.0;
+  /// > 0 (the abrasive only): its particles are discrete grains of this
+  /// diameter [m] and of the solid's density, carried by the water's drag and
+  /// pressure gradient (grain_forces.cpp) instead of SPH particles of the
+  /// lattice; their contact diameter is the grain's. 0: SPH particles.
+  double grain_diameter = 0.0;
 
+  bool is_grain() const { return grain_diameter > 0.0; }
   double reference_density() const { return eos_kind == Eos::MieGruneisen ? eos.rho0 : linear.rho_mix(); }
   double reference_sound_speed() const { return eos_kind == Eos::MieGruneisen ? eos.c0 : linear.c0; }
 };
@@ -174,6 +180,8 @@ struct Config {
 
   const FluidMaterial& water() const { return materials[kWater]; }
   bool has_abrasive() const { return materials.size() > kAbrasive; }
+  /// The abrasive is discrete grains (FluidMaterial::grain_diameter).
+  bool has_grains() const { return has_abrasive() && materials[kAbrasive].is_grain(); }
 };
 
 /// Throws std::invalid_argument naming the first bad field and its value.

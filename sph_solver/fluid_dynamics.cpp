@@ -209,10 +209,14 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
     s.vx[k] = particles.vx[i] + pdt * (particles.ax[i] + pgx + particles.fx_ext[i] * inv_m);
     s.vy[k] = particles.vy[i] + pdt * (particles.ay[i] + pgy + particles.fy_ext[i] * inv_m);
     s.vz[k] = particles.vz[i] + pdt * (particles.az[i] + pgz + particles.fz_ext[i] * inv_m);
-    s.rho[k] = particles.rho[i]; s.c[k] = particles.c[i]; s.h[k] = particles.h[i]; s.mass[k] = particles.mass[i];
+    s.rho[k] = particles.rho[i]; s.c[k] = particles.c[i]; s.h[k] = particles.h[i];
     s.material[k] = particles.material[i];  // exact as a double
-    s.p_over_rho2[k] = particles.p[i] / (particles.rho[i] * particles.rho[i]);
-    s.volume[k] = particles.mass[i] / particles.rho[i];
+    // A grain takes no part in the fluid's sums: zero mass and volume make
+    // every term of its pairs zero (grain_forces.cpp couples it instead).
+    const bool grain = particles.material[i] == grain_material_;
+    s.mass[k] = grain ? 0.0 : particles.mass[i];
+    s.p_over_rho2[k] = grain ? 0.0 : particles.p[i] / (particles.rho[i] * particles.rho[i]);
+    s.volume[k] = grain ? 0.0 : particles.mass[i] / particles.rho[i];
     s.slope[k] = particles.material[i] < slope_.size() ? slope_[particles.material[i]] : 0.0;
   }
   const double* vx = s.vx.data();
@@ -304,6 +308,10 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
     const double xi = sx[a], yi = sy[a], zi = sz[a];
     const double vxi = vx[a], vyi = vy[a], vzi = vz[a];
     const double hi = h[a], rhoi = rho[a], ci = c[a], pri = p_over_rho2[a];
+    if (!(mass[a] > 0.0)) {  // a grain: its rates are compute_grain_forces'
+      ax[i] = ay[i] = az[i] = drho_dt[i] = de_dt[i] = max_abs_mu[i] = 0.0;
+      continue;
+    }
     // Candidates are pre-filtered at the largest support radius; the pair
     // terms of each chunk of them are one vector loop (fluid_pair_terms.cpp),
     // in which a pair beyond its own support 2 h_ij adds exactly zero. The

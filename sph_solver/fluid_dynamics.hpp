@@ -127,6 +127,21 @@ class FluidDynamics {
   /// the velocities and fields that call gathered); raises max_abs_mu.
   void compute_surface_mirror(const Particles& particles, const NeighbourGrid& grid, SurfacePlanes& planes);
 
+  /// Makes the particles of `material` grains of `diameter` [m]: outside the
+  /// fluid's sums (compute_rates gives them zero rates and leaves them out of
+  /// every fluid particle's sums), coupled to the water by
+  /// compute_grain_forces instead.
+  void set_grains(std::uint8_t material, double diameter) {
+    grain_material_ = material;
+    grain_diameter_ = diameter;
+  }
+
+  /// The grains' coupling to the water (grain_forces.cpp): sets each grain's
+  /// acceleration and adds the reaction and the heat of the drag to the
+  /// water around it. Must follow compute_rates with the same particles and
+  /// grid (it takes the velocities that call gathered). Nothing without grains.
+  void compute_grain_forces(Particles& particles, const NeighbourGrid& grid);
+
   /// Fills xsph_dv{x,y,z}() with the XSPH velocity correction from x, v, rho,
   /// mass, h (zero when numerics.xsph = 0); same grid requirement as above.
   void compute_xsph_correction(const Particles& particles, const NeighbourGrid& grid);
@@ -144,6 +159,8 @@ class FluidDynamics {
                                   const Eigen::Vector3d& gravity, const MaterialEos& eos) const;
   template <class KernelT>
   void compute_xsph_with(const Particles& particles, const NeighbourGrid& grid);
+  template <class KernelT>
+  void compute_grain_forces_with(Particles& particles, const NeighbourGrid& grid);
   template <class KernelT>
   void compute_surface_mirror_with(const Particles& particles, const NeighbourGrid& grid, SurfacePlanes& planes);
 
@@ -172,6 +189,15 @@ class FluidDynamics {
   };
   mutable FluidSlots fluid_slots_;  // also filled by the const compute_wall_pressure
   WallSlots wall_slots_;
+  int grain_material_ = -1;  // none
+  double grain_diameter_ = 0.0;
+  // Per grain of the last compute_grain_forces: its slot, the force on it,
+  // the water velocity there and the Shepard sum of its neighbours.
+  struct GrainSums {
+    std::vector<std::uint32_t> slot;
+    std::vector<double> fx, fy, fz, ux, uy, uz, shepard;
+  };
+  GrainSums grain_sums_;
 };
 
 }  // namespace awj::sph

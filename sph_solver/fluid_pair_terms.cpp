@@ -97,7 +97,9 @@ inline __attribute__((always_inline)) void pair_terms(double h_uniform, const Fl
     // mu_ij, Monaghan 1992 sect. 4 (with eq. 4.1); its denominator is shared with delta-SPH.
     const double inverse_r2_eta2 = 1.0 / (r2 + eta2 * hij * hij);
     const double mu = hij * v_dot_r * inverse_r2_eta2;
-    largest_mu = std::max(largest_mu, q < 2.0 ? std::abs(mu) : 0.0);
+    const double mj = mass[j];
+    // A neighbour of zero mass (a grain) has no pair terms, and no mu_ij.
+    largest_mu = std::max(largest_mu, q < 2.0 && mj > 0.0 ? std::abs(mu) : 0.0);
     // Pi_ij, Monaghan 1992 eq. (4.1), mean sound speed and density; for
     // approaching pairs only, selected rather than branched on.
     double pair_f, divergence_ij, work_ij;  // work_ij: what 1/2 m_j takes into de_i
@@ -129,7 +131,6 @@ inline __attribute__((always_inline)) void pair_terms(double h_uniform, const Fl
       divergence_ij = fk * v_dot_r;
       work_ij = pair_f * v_dot_r;
     }
-    const double mj = mass[j];
     // Momentum, Monaghan 1992 sect. 3, symmetric pressure form plus Pi_ij.
     sum_ax -= mj * pair_f * dx;
     sum_ay -= mj * pair_f * dy;

@@ -38,6 +38,40 @@ double contact_radius(const FluidMaterial& m, double spacing) {
   return m.particle_diameter > 0.0 ? 0.5 * m.particle_diameter : 0.5 * spacing;
 }
 
+namespace {
+
+// The grains of one column (append_jet_column).
+void append_column_grains(const JetColumn& jet, const Config& config, std::uint64_t seed, const Eigen::Vector3d& axis,
+                          const Eigen::Vector3d& u, const Eigen::Vector3d& w, const Eigen::Vector3d& velocity,
+                          Particles& particles) {
+  const FluidMaterial& grain = config.materials[kAbrasive];
+  const double d = grain.grain_diameter;
+  const double radius = 0.5 * jet.diameter;
+  const double grain_volume = std::numbers::pi * d * d * d / 6.0;
+  const double column_volume = std::numbers::pi * radius * radius * jet.length;
+  const auto count = static_cast<std::size_t>(std::llround(jet.abrasive_volume_fraction * column_volume / grain_volume));
+  std::mt19937_64 engine(seed);
+  const std::size_t first = particles.size();
+  particles.resize(first + count);
+  for (std::size_t k = first; k < first + count; ++k) {
+    const double r = radius * std::sqrt(uniform_unit(engine));
+    const double angle = 2.0 * std::numbers::pi * uniform_unit(engine);
+    const double behind = jet.length * uniform_unit(engine);
+    const Eigen::Vector3d position = jet.tip + r * std::cos(angle) * u + r * std::sin(angle) * w - behind * axis;
+    particles.id[k] = static_cast<std::int64_t>(k);
+    particles.material[k] = kAbrasive;
+    particles.x[k] = position.x(); particles.y[k] = position.y(); particles.z[k] = position.z();
+    particles.vx[k] = velocity.x(); particles.vy[k] = velocity.y(); particles.vz[k] = velocity.z();
+    particles.rho[k] = grain.reference_density();
+    particles.e[k] = 0.0;
+    particles.mass[k] = grain.reference_density() * grain_volume;
+    particles.h[k] = particles.h0[k] = config.numerics.h_over_spacing * jet.spacing;
+    particles.radius[k] = 0.5 * d;
+  }
+}
+
+}  // namespace
+
 void append_jet_column(const JetColumn& jet, const Config& config, std::uint64_t seed, Particles& particles) {
   validate_jet_column(jet, "jet");
   const double s = jet.spacing;
@@ -53,7 +87,8 @@ void append_jet_column(const JetColumn& jet, const Config& config, std::uint64_t
   const std::size_t first = particles.size();
   const std::size_t added = section.size() * static_cast<std::size_t>(layers);
   std::vector<std::uint8_t> material(added, kWater);
-  if (jet.abrasive_volume_fraction > 0.0) {
+  const bool grains = config.has_grains() && jet.abrasive_volume_fraction > 0.0;
+  if (jet.abrasive_volume_fraction > 0.0 && !grains) {
     if (!config.has_abrasive()) throw std::invalid_argument("append_jet_column: abrasive_volume_fraction > 0 needs an abrasive material");
     assign_materials(material, jet.abrasive_volume_fraction, seed);
   }
@@ -72,12 +107,13 @@ void append_jet_column(const JetColumn& jet, const Config& config, std::uint64_t
       particles.vx[k] = velocity.x(); particles.vy[k] = velocity.y(); particles.vz[k] = velocity.z();
       particles.rho[k] = m.reference_density();
       particles.e[k] = 0.0;
-      particles.mass[k] = m.reference_density() * site_volume;
+      particles.mass[k] = m.reference_density() * site_volume * (grains ? 1.0 - jet.abrasive_volume_fraction : 1.0);
       particles.h[k] = particles.h0[k] = config.numerics.h_over_spacing * s;
       particles.radius[k] = contact_radius(m, s);
       ++k;
     }
   }
+  if (grains) append_column_grains(jet, config, seed, axis, u, w, velocity, particles);
 }
 
 void append_fluid_block(const FluidBlock& block, const Config& config, Particles& particles) {

@@ -35,6 +35,13 @@ double contact_radius(const FluidMaterial& m, double spacing);
 /// h = h_over_spacing spacing, and velocity speed direction + traverse.
 /// Ids continue from the current count. Throws std::invalid_argument for a
 /// bad column (validate_jet_column).
+/// With abrasive grains (Config::has_grains) every site is water, of mass
+/// rho_w (1 - phi) V, so that the water carries its share of the column, and
+/// round(phi pi (D/2)^2 length / V_g) grains of volume V_g = pi d^3 / 6 and
+/// mass rho_a V_g follow the water sites, at points drawn uniformly in the
+/// cylinder (std::mt19937_64 with `seed`, uniform_unit: radius R sqrt(u1),
+/// angle 2 pi u2, depth length u3), with the water's h and velocity: the
+/// column carries the abrasive volume fraction phi of grains.
 void append_jet_column(const JetColumn& jet, const Config& config, std::uint64_t seed, Particles& particles);
 
 /// Appends a fluid block: lattice points lo + (i + 1/2) spacing inside

@@ -17,6 +17,7 @@ LinearPolynomialEos::LinearPolynomialEos(const LinearPolynomialParams& params, d
 
 MaterialEos::MaterialEos(const FluidMaterial& m)
     : linear_(m.eos_kind == FluidMaterial::Eos::LinearPolynomial),
+      grain_(m.is_grain()),
       mie_(m.eos, m.pressure_cutoff),
       linear_eos_(m.linear, m.pressure_cutoff),
       rho_ref_(m.reference_density()),

@@ -24,12 +24,15 @@ class LinearPolynomialEos {
   double rho_mix_, c0_, cutoff_;
 };
 
-/// One material's EOS: dispatches on FluidMaterial::eos_kind.
+/// One material's EOS: dispatches on FluidMaterial::eos_kind. Grains
+/// (FluidMaterial::is_grain) are rigid solids outside the SPH sums: p = 0 and
+/// c = 0, so that their sound speed sets no time step.
 class MaterialEos {
  public:
   explicit MaterialEos(const FluidMaterial& material);
 
   MieGruneisenEos::State evaluate(double rho, double e) const {
+    if (grain_) return {0.0, 0.0};
     return linear_ ? linear_eos_.evaluate(rho, e) : mie_.evaluate(rho, e);
   }
   /// The density at which p(rho, e = 0) = p (without the cutoff), by Newton's
@@ -40,7 +43,7 @@ class MaterialEos {
   double reference_sound_speed() const { return c_ref_; }
 
  private:
-  bool linear_;
+  bool linear_, grain_;
   MieGruneisenEos mie_;
   LinearPolynomialEos linear_eos_;
   double rho_ref_, c_ref_;

@@ -48,6 +48,10 @@ std::uint64_t abrasive_count(std::uint64_t total, double count_fraction);
 /// and the same on every standard library.
 std::uint64_t uniform_below(std::mt19937_64& engine, std::uint64_t bound);
 
+/// Uniform double in [0, 1) from the top 53 bits of one engine output: the
+/// same on every standard library (std::uniform_real_distribution is not).
+inline double uniform_unit(std::mt19937_64& engine) { return static_cast<double>(engine() >> 11) * 0x1.0p-53; }
+
 /// Fisher-Yates shuffle (Knuth, TAOCP vol. 2, Algorithm 3.4.2 P; Durstenfeld
 /// 1964): for i = n-1 down to 1, swap values[i] with values[uniform_below(i+1)].
 void fisher_yates_shuffle(std::span<std::uint8_t> values, std::mt19937_64& engine);

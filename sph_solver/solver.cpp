@@ -83,6 +83,7 @@ Solver::Solver(const Config& config)
       eos_(make_eos(config)),
       dynamics_(config.numerics, reference_sound_speeds(config), hugoniot_slopes(config)),
       particles_(generate_initial_particles(config)) {
+  if (config.has_grains()) dynamics_.set_grains(kAbrasive, config.materials[kAbrasive].grain_diameter);
   next_id_ = static_cast<std::int64_t>(particles_.size());
   for (std::size_t k = 0; k < config.inlets.size(); ++k)
     inlets_.emplace_back(config.inlets[k], config, config.seed + config.jets.size() + k);
@@ -112,6 +113,7 @@ void Solver::recompute_rates(const VelocityPrediction& prediction) {
     // Cell edge = largest support radius, so the 27-cell stencil is complete.
     grid_.build(particles_, count > 0 ? kSupport * h_max : 1.0);
     dynamics_.compute_rates(particles_, grid_, nullptr, nullptr, 0, prediction);
+    dynamics_.compute_grain_forces(particles_, grid_);
     dynamics_.compute_surface_mirror(particles_, grid_, planes_);
     add_surface_terms(1.0);
     return;
@@ -124,6 +126,7 @@ void Solver::recompute_rates(const VelocityPrediction& prediction) {
   if (wall_grid_.reach() < reach) wall_grid_.build(walls_.x.data(), walls_.y.data(), walls_.z.data(), walls_.size(), reach);
   dynamics_.compute_wall_pressure(walls_, particles_, grid_, gravity_, eos_[kWater]);
   dynamics_.compute_rates(particles_, grid_, &walls_, &wall_grid_, config_.walls.size(), prediction);
+  dynamics_.compute_grain_forces(particles_, grid_);
   dynamics_.compute_surface_mirror(particles_, grid_, planes_);
   add_surface_terms(1.0);
 }

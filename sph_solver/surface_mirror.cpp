@@ -77,12 +77,13 @@ void FluidDynamics::compute_surface_mirror_with(const Particles& particles, cons
     const double delta_c0 = numerics_.delta > 0.0 ? numerics_.delta * c0_[static_cast<std::size_t>(s.material[a])] : 0.0;
     // Behind its plane (the penalty contact pushes such a particle out) the
     // images would be on the fluid's side: none.
-    if (di > 0.0) {
+    // A grain (zero slot mass) has no images either: it is not fluid.
+    if (di > 0.0 && s.mass[a] > 0.0) {
       for_each_pair_near(grid, xi, yi, zi, max_reach, kNoSlot, list,
                          [&](std::uint32_t j, double dx, double dy, double dz, double) {
         // (x_j - P) . n = d_i - (x_i - x_j) . n
         const double dj = di - (dx * nx + dy * ny + dz * nz);
-        if (!(dj > 0.0)) return;
+        if (!(dj > 0.0) || !(s.mass[j] > 0.0)) return;  // no image of a grain (zero slot mass)
         // r_ij' = x_i - x_j' = (x_i - x_j) + 2 d_j n
         const double rx = dx + 2.0 * dj * nx, ry = dy + 2.0 * dj * ny, rz = dz + 2.0 * dj * nz;
         const double r2 = rx * rx + ry * ry + rz * rz;

@@ -34,6 +34,7 @@ FluidMaterial abrasive_from_case(const cases::AbrasiveMaterial& a) {
   m.linear = {a.solid_density(), a.moisture_fraction(), a.moisture_density(), a.sound_speed()};
   m.pressure_cutoff = a.pressure_cutoff();
   m.particle_diameter = a.particle_diameter();
+  m.grain_diameter = a.grain_diameter();
   return m;
 }
 

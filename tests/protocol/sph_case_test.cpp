@@ -81,6 +81,31 @@ TEST(SphCase, TheSurfaceSupportOnACoarseJetIsRefusedNamingTheSpacingThatWouldDo)
   EXPECT_NO_THROW(parse_case(replace(kValid, "spacing: 2e-4 }", "spacing: 1.2e-4 }") + target, "fine"));
 }
 
+// Abrasive grains (sph_solver/grain_forces.cpp) are point particles within
+// the water's kernel: no larger than h, in jet columns, without walls or XSPH.
+TEST(SphCase, GrainsLargerThanTheSmoothingLengthAreRefusedNamingTheSpacingThatWouldDo) {
+  // The jet's h = 1.3 x 0.1 mm is below the 0.18 mm grain.
+  expect_refused(replace(kValid, "abrasive { }", "abrasive { grain_diameter: 0.18e-3 }"), "8:",
+                 "sph.jet[0].spacing = 0.0001: too fine for the grains (sph.abrasive.grain_diameter 0.00018 m): a grain "
+                 "must be no larger than the water's smoothing length h = 1.3 x spacing = 0.00013 m. Use a spacing of "
+                 "at least 0.0001384615385 m, or smaller grains");
+}
+
+TEST(SphCase, GrainsWithAnInletAWallOrXsphAreRefused) {
+  std::string grains = replace(kValid, "abrasive { }", "abrasive { grain_diameter: 0.18e-3 }");
+  grains = replace(grains, "speed: 300 spacing: 1e-4 abrasive", "speed: 300 spacing: 2e-4 abrasive");
+  expect_refused(grains, "11:", "sph.inlet: inlets do not emit grains");
+  const std::string no_inlet = replace(grains, "  inlet { centre { x: 0 y: 0 z: 2e-3 } direction { x: 0 y: 0 z: -1 } speed: 300 spacing: 1e-4\n"
+                                               "          water_mass_flow: 0.02 abrasive_mass_flow: 0.002 }\n", "");
+  expect_refused(no_inlet, "10:", "sph.wall: grains do not interact with SPH walls");
+  const std::string no_wall = replace(no_inlet, "  wall { origin { x: 0 y: 0 z: 0 } edge_u { x: 1e-3 y: 0 z: 0 } edge_v { x: 0 y: 1e-3 z: 0 } spacing: 1e-4 }\n", "");
+  const std::string accepted = replace(no_wall, "block { region { lo { x: 0 y: 0 z: 0 } hi { x: 1e-3 y: 1e-3 z: 1e-3 } } spacing: 1e-4 }",
+                                       "block { region { lo { x: 0 y: 0 z: 0 } hi { x: 1e-3 y: 1e-3 z: 1e-3 } } spacing: 2e-4 }");
+  EXPECT_NO_THROW(parse_case(accepted, "grains"));
+  expect_refused(replace(accepted, "smoothing_length: DENSITY }", "smoothing_length: DENSITY xsph: 0.5 }"), "6:",
+                 "sph.numerics.xsph = 0.5: XSPH would move the grains with the water");
+}
+
 TEST(SphCase, MoistureFractionOfOneIsRefused) {
   expect_refused(replace(kValid, "abrasive { }", "abrasive { moisture_fraction: 1 }"), "5:",
                  "sph.abrasive.moisture_fraction = 1: out of range: it must be in [0, 1)");

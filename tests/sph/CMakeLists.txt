@@ -19,6 +19,7 @@ add_executable(sph_tests
   surface_mirror_test.cpp
   impact_record_test.cpp
   riemann_test.cpp
+  grain_forces_test.cpp
 )
 target_link_libraries(sph_tests PRIVATE sph_physics GTest::gtest_main)
 
