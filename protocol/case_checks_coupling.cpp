@@ -31,6 +31,7 @@ void check_coupling(const Checker& k, const Scope& s) {
   // viscosity hides at alpha = 1 and which at alpha = 0.1 left the steady
   // force on jet_on_plate 6 % over rho A v^2 (docs/stability.md).
   k.number(c, "damping_ratio", between(0, 1), 1.0);
+  k.number(c, "solid_damping_ratio", between(0, 1), 0.0);
   k.number(c, "friction", non_negative("").physical(0, kMaxFriction, "metals in contact reach 1.5"), 0.0);
   k.number(c, "approach_fraction", step_fraction(), 0.5);
   // The water's pressure held by the surface's tangent planes, mirrored in

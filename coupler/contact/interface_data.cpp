@@ -67,6 +67,9 @@ void validate(const ParticleInterface& p) {
   require_values(p.vz, Bound::kFinite, s, "vz");
   require_values(p.mass, Bound::kPositive, s, "mass");
   require_values(p.radius, Bound::kNonNegative, s, "radius");
+  if (!p.solid.empty() && p.solid.size() != n)
+    throw std::invalid_argument(std::string(s) + ".solid has " + std::to_string(p.solid.size()) +
+                                " entries, expected 0 or " + std::to_string(n) + " (one per particle)");
   if (!p.id.empty() && p.id.size() != n)
     throw std::invalid_argument(std::string(s) + ".id has " + std::to_string(p.id.size()) + " entries, expected 0 or " +
                                 std::to_string(n) + " (one per particle)");
@@ -116,6 +119,8 @@ void validate(const ContactParameters& c) {
                     "ContactParameters.penalty_scale", "positive and finite");
   require_parameter(c.damping_ratio, std::isfinite(c.damping_ratio) && c.damping_ratio >= 0.0,
                     "ContactParameters.damping_ratio", "non-negative and finite");
+  require_parameter(c.solid_damping_ratio, std::isfinite(c.solid_damping_ratio) && c.solid_damping_ratio >= 0.0,
+                    "ContactParameters.solid_damping_ratio", "non-negative and finite");
   require_parameter(c.friction, std::isfinite(c.friction) && c.friction >= 0.0, "ContactParameters.friction",
                     "non-negative and finite");
 }

@@ -19,6 +19,9 @@ struct ParticleInterface {
   // from window to window (PenaltyContact's ignored penetration). Empty:
   // every window stands alone.
   std::vector<std::int64_t> id;
+  // Optional, one per particle: nonzero for a rigid solid (an abrasive
+  // grain), damped with ContactParameters::solid_damping_ratio. Empty: none.
+  std::vector<std::uint8_t> solid;
 
   std::size_t size() const { return x.size(); }
 };
@@ -41,6 +44,7 @@ struct ContactParameters {
   double penalty_scale = 0.1;  // s in k = s m*/dt^2 (LS-DYNA SOFT=1 style), > 0
   double damping_ratio = 0.0;  // fraction of critical, c = 2 zeta sqrt(k_t mu), >= 0 (the case's default: 1)
   double friction = 0.0;       // Coulomb coefficient, >= 0
+  double solid_damping_ratio = 0.0;  // damping_ratio of solid particles (ParticleInterface::solid), >= 0
 };
 
 // Each throws std::invalid_argument naming the offending field and value.

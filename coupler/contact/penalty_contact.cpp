@@ -87,15 +87,19 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
   const double inverse_window = 1.0 / window, inverse_reference = 1.0 / reference;
   // Damping lowers a spring's explicit stability limit by sqrt(1 + zeta^2) -
   // zeta (LS-DYNA Theory Manual, time step control): the windows follow.
-  const double zeta = parameters.damping_ratio;
-  const double damped = std::sqrt(1.0 + zeta * zeta) - zeta;
+  const double fluid_zeta = parameters.damping_ratio, solid_zeta = parameters.solid_damping_ratio;
+  const double fluid_damped = std::sqrt(1.0 + fluid_zeta * fluid_zeta) - fluid_zeta;
+  const double solid_damped = std::sqrt(1.0 + solid_zeta * solid_zeta) - solid_zeta;
   const bool track = !particles.id.empty();
+  const bool any_solid = !particles.solid.empty();
 
   // Each iteration writes only its own particle's slots: no locks, no atomics.
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::int64_t i = 0; i < count; ++i) {
     const Eigen::Vector3d p(particles.x[i], particles.y[i], particles.z[i]);
     const double radius = particles.radius[i];
+    const bool solid = any_solid && particles.solid[i] != 0;
+    const double zeta = solid ? solid_zeta : fluid_zeta, damped = solid ? solid_damped : fluid_damped;
     const SelectedFace selected = select_face(hash_, surface, p, radius);
     if (selected.inside_depth > radius) {
       behind_depth_[i] = selected.inside_depth;

@@ -38,6 +38,8 @@ void particles_from_wire(const wire::ParticleState& s, ParticleInterface& out) {
   out.mass.assign(s.mass().begin(), s.mass().end());
   out.radius.assign(s.radius().begin(), s.radius().end());
   out.id.assign(s.id().begin(), s.id().end());
+  if (s.solid_size() > 0) check_size(s.solid_size(), n, "particles.solid", "none or 1 per id");
+  out.solid.assign(s.solid().begin(), s.solid().end());
 }
 
 void SurfaceFromWire::update(const wire::SurfaceState& s, SurfaceInterface& out) {

@@ -129,6 +129,7 @@ void SphParticipant::write_state(wire::State& s, const wire::Box& region) {
     ps.add_support_impulse(planes.jz[e]);
   }
   const int n = static_cast<int>(sent_.size());
+  const bool grains = solver_->config().has_grains();
   ps.mutable_id()->Reserve(n);
   ps.mutable_position()->Reserve(3 * n);
   ps.mutable_velocity()->Reserve(3 * n);
@@ -138,6 +139,7 @@ void SphParticipant::write_state(wire::State& s, const wire::Box& region) {
     ps.add_velocity(p.vx[i]); ps.add_velocity(p.vy[i]); ps.add_velocity(p.vz[i]);
     ps.add_mass(p.mass[i]);
     ps.add_radius(p.radius[i]);
+    if (grains) ps.add_solid(p.material[i] == kAbrasive);  // a grain is a rigid solid (docs/protocol.md)
   }
 }
 

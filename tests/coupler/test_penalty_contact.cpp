@@ -358,6 +358,38 @@ TEST(PenaltyContact, ForceAtMidWindowBouncesAParticleElastically) {
   EXPECT_NEAR(particle.vz[0] / speed, 1.0, kRestitutionTolerance);
 }
 
+// The restitution of a particle dropped on a fixed face, over windows as above.
+double restitution(bool solid, const ContactParameters& parameters) {
+  const double radius = 0.05, mass = 1e-3, speed = 2.0, window = 1e-4;
+  const SurfaceInterface surface = flat_square_face(1e3);
+  ParticleInterface particle;
+  add_particle(particle, {0.1, 0.2, radius + 0.3 * speed * window}, {0.0, 0.0, -speed}, mass, radius);
+  particle.solid.assign(1, solid ? 1 : 0);
+  PenaltyContact contact;
+  for (int w = 0; w < 1000 && particle.z[0] < radius + speed * window; ++w) {
+    const double f = contact.compute(particle, surface, parameters, window).particle_fz[0];
+    particle.z[0] += particle.vz[0] * window + 0.5 * f / mass * window * window;
+    particle.vz[0] += f / mass * window;
+  }
+  return particle.vz[0] / speed;
+}
+
+TEST(PenaltyContact, ASolidParticleIsDampedWithTheSolidDampingRatio) {
+  // Reference: an undamped spring returns the speed a particle came with
+  // (restitution 1, within the 1 % of the test above); a critically damped
+  // one keeps less than a quarter of the energy (restitution < 0.5; the
+  // clipping at f_n = 0 lets the particle go before the spring is relaxed).
+  // A grain (solid) takes solid_damping_ratio, water damping_ratio, in one
+  // contact: the same ratio gives the same bounce, bitwise.
+  ContactParameters parameters{0.1, 1.0, 0.0};
+  parameters.solid_damping_ratio = 0.0;
+  EXPECT_NEAR(restitution(true, parameters), 1.0, 0.01);
+  const double fluid = restitution(false, parameters);
+  EXPECT_LT(fluid, 0.5);
+  parameters.solid_damping_ratio = 1.0;
+  EXPECT_EQ(restitution(true, parameters), fluid);
+}
+
 // Two unit-wide faces meeting along x = 0, at rest: z = slope |x|, a crease
 // (slope > 0) or a ridge (slope < 0). Nodes 0,1 on x = -1, 2,3 on x = 0,
 // 4,5 on x = 1; face 0 on the left, face 1 on the right, normals upward.

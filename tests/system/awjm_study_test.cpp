@@ -3,10 +3,15 @@
 // rates on cases/awjm_coarse_*.textproto through run_coupled.sh, and writes
 // its table and plots. One sweep serves every check, so this is one test.
 // References and tolerances (the acceptance bounds):
-// - the coupled energy balance of the 100 MPa run closes within 5 % of the
-//   jet's kinetic energy lost (coupler/coupling/energy_balance.hpp), and the
+// - the coupled energy balance of every run closes within 1 % of the jet's
+//   kinetic energy lost (coupler/coupling/energy_balance.hpp), and the
 //   contact, a passive interface, takes energy rather than making it: its
 //   energy is above -5 % of the same;
+// - the garnet grains reach the steel at speed: at 100 MPa their mean normal
+//   speed at first contact is at least 0.7 of the mixture velocity (a #80
+//   grain's quadratic-drag relaxation length in water, (4/3)(rho_p/rho_w)
+//   d / C_D, about 2 mm, is four times the jet's radius, so the stagnation
+//   layer slows it little);
 // - the momentum the jet lost, from the particles' velocities (and what left
 //   the region), equals the time integral of the contact force the coupler
 //   reports within 1 % (Newton's third law: the coupler hands both sides
@@ -26,7 +31,9 @@
 namespace awj::system_test {
 namespace {
 
-constexpr double kEnergyTolerance = 0.05;
+constexpr double kEnergyTolerance = 0.01;
+constexpr double kContactEnergyTolerance = 0.05;
+constexpr double kImpactSpeedFraction = 0.7;
 constexpr double kMomentumTolerance = 0.01;
 constexpr double kWallSecondsLimit = 120.0;
 
@@ -76,8 +83,19 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   EXPECT_LT(wall, kWallSecondsLimit);
   EXPECT_GE(eroded, 1);
   ASSERT_GT(lost, 0);
-  EXPECT_LT(std::abs(residual) / lost, kEnergyTolerance);
-  EXPECT_GT(contact / lost, -kEnergyTolerance);
+  EXPECT_GT(contact / lost, -kContactEnergyTolerance);
+  for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350", "awjm_u23", "awjm_u400"}) {
+    const std::string dir = out + "/runs/" + run;
+    const double run_residual = result(dir, "coupler_summary.json", "residual");
+    const double run_lost = result(dir, "coupler_summary.json", "jet_kinetic_energy_lost");
+    EXPECT_LT(std::abs(run_residual) / run_lost, kEnergyTolerance) << run;
+  }
+  const double impacts = result(p100, "sph_solver_summary.json", "count");
+  const double impact_speed = result(p100, "sph_solver_summary.json", "mean_normal_speed_over_mixture_velocity");
+  std::printf("100 MPa: %g abrasive grains reached the target at a mean normal speed of %.3f of the mixture velocity\n",
+              impacts, impact_speed);
+  EXPECT_GE(impacts, 10);
+  EXPECT_GE(impact_speed, kImpactSpeedFraction);
 
   const auto p0 = json_numbers(p100 + "/sph_solver_summary.json", "momentum_initial");
   const auto p1 = json_numbers(p100 + "/sph_solver_summary.json", "momentum_final");
