@@ -39,6 +39,11 @@ void check_coupling(const Checker& k, const Scope& s) {
   // holds a steady jet at low viscosity, but the first impact's wall
   // pressure overshoots with it (docs/stability.md).
   if (!k.has(c, "surface_support")) c.msg->GetReflection()->SetBool(c.msg, k.field(c, "surface_support"), false);
+  // A particle larger than its faces spreads its reaction over the nodes
+  // under it (coupler/contact/reaction_patch.hpp). On by default: as a point
+  // load it followed the mesh (the coarse AWJM crater 0.19 -> 0.28 mm for
+  // cells 1.5 times finer), spread it converges (0.125 -> 0.126 mm).
+  if (!k.has(c, "spread_reaction")) c.msg->GetReflection()->SetBool(c.msg, k.field(c, "spread_reaction"), true);
   Scope w = k.child(s, "window", false);
   k.number(w, "scale", Range{0, true, 100, false, ""}.physical(kMinStepFraction, 100,
                                                                "below 0.01 it only multiplies the windows"),

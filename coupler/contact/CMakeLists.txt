@@ -7,6 +7,7 @@ add_library(coupler_contact STATIC
   interface_data.cpp
   nearest_face.cpp
   penalty_contact.cpp
+  reaction_patch.cpp
   surface_support.cpp)
 target_include_directories(coupler_contact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coupler_contact PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

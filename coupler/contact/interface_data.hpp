@@ -45,6 +45,7 @@ struct ContactParameters {
   double damping_ratio = 0.0;  // fraction of critical, c = 2 zeta sqrt(k_t mu), >= 0 (the case's default: 1)
   double friction = 0.0;       // Coulomb coefficient, >= 0
   double solid_damping_ratio = 0.0;  // damping_ratio of solid particles (ParticleInterface::solid), >= 0
+  bool spread_reaction = false;      // spread a particle's reaction over the nodes within its radius (reaction_patch.hpp)
 };
 
 // Each throws std::invalid_argument naming the offending field and value.

@@ -64,7 +64,8 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
   validate_window(reference);
   find_and_resolve_contacts(predicted_particles_, predicted_surface_, parameters, window, reference);
   carry_penetrations(predicted_particles_);
-  scatter_reactions(predicted_surface_);
+  if (parameters.spread_reaction) patch_.prepare(predicted_surface_);
+  scatter_reactions(predicted_particles_, predicted_surface_, parameters.spread_reaction);
   count_particles_behind(predicted_particles_);
   return result_;
 }
@@ -73,7 +74,7 @@ void PenaltyContact::resize_buffers(std::size_t particle_count, std::size_t node
   // assign() keeps capacity, so steady-state windows do not allocate.
   for (auto* v : {&result_.particle_fx, &result_.particle_fy, &result_.particle_fz, &result_.particle_xi,
                   &result_.particle_eta, &normal_force_, &energy_, &penetration_, &ignored_, &stiffness_,
-                  &stiffness_time_, &behind_depth_})
+                  &stiffness_time_, &behind_depth_, &point_x_, &point_y_, &point_z_, &normal_x_, &normal_y_, &normal_z_})
     v->assign(particle_count, 0.0);
   result_.particle_face.assign(particle_count, -1);
   behind_face_.assign(particle_count, -1);
@@ -223,6 +224,8 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     result_.particle_face[i] = selected.face;
     result_.particle_xi[i] = q.xi;
     result_.particle_eta[i] = q.eta;
+    point_x_[i] = q.point.x(); point_y_[i] = q.point.y(); point_z_[i] = q.point.z();
+    normal_x_[i] = n.x(); normal_y_[i] = n.y(); normal_z_[i] = n.z();
     normal_force_[i] = normal_force;
     energy_[i] = spring.energy;  // penalty energy, int f dp (1/2 k g^2 while shallow)
   }
@@ -237,11 +240,14 @@ void PenaltyContact::carry_penetrations(const ParticleInterface& particles) {
   carried_.swap(carried_next_);
 }
 
-void PenaltyContact::scatter_reactions(const SurfaceInterface& surface) {
+void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const SurfaceInterface& surface,
+                                       bool spread) {
   // Serial: several particles may push on the same node. The reaction -F is
   // distributed to the segment nodes with the shape functions at the contact
   // point, f_a = -N_a(xi_c, eta_c) F (Hallquist, Goudreau & Benson 1985;
-  // LS-DYNA Theory Manual, contact chapter), so momentum is conserved.
+  // LS-DYNA Theory Manual, contact chapter), so momentum is conserved; with
+  // `spread`, a particle larger than its face spreads it over the nodes
+  // within its radius instead (reaction_patch.hpp).
   result_.normal_force_sum = 0.0;
   result_.penalty_energy = 0.0;
   result_.active_pairs = 0;
@@ -250,12 +256,17 @@ void PenaltyContact::scatter_reactions(const SurfaceInterface& surface) {
   for (std::size_t i = 0; i < count; ++i) {
     const int face = result_.particle_face[i];
     if (face < 0) continue;
-    const auto shape = bilinear_shape_functions(result_.particle_xi[i], result_.particle_eta[i]);
-    const auto& nodes = surface.faces[face];
-    for (int a = 0; a < 4; ++a) {
-      result_.node_fx[nodes[a]] -= shape[a] * result_.particle_fx[i];
-      result_.node_fy[nodes[a]] -= shape[a] * result_.particle_fy[i];
-      result_.node_fz[nodes[a]] -= shape[a] * result_.particle_fz[i];
+    const Eigen::Vector3d force(result_.particle_fx[i], result_.particle_fy[i], result_.particle_fz[i]);
+    if (!spread || !patch_.spread(hash_, surface, face, {point_x_[i], point_y_[i], point_z_[i]},
+                                  {normal_x_[i], normal_y_[i], normal_z_[i]}, particles.radius[i], force,
+                                  result_.node_fx, result_.node_fy, result_.node_fz)) {
+      const auto shape = bilinear_shape_functions(result_.particle_xi[i], result_.particle_eta[i]);
+      const auto& nodes = surface.faces[face];
+      for (int a = 0; a < 4; ++a) {
+        result_.node_fx[nodes[a]] -= shape[a] * force.x();
+        result_.node_fy[nodes[a]] -= shape[a] * force.y();
+        result_.node_fz[nodes[a]] -= shape[a] * force.z();
+      }
     }
     result_.normal_force_sum += normal_force_[i];
     result_.penalty_energy += energy_[i];

@@ -9,6 +9,7 @@
 #include "coupler/contact/contact_result.hpp"
 #include "coupler/contact/face_hash.hpp"
 #include "coupler/contact/interface_data.hpp"
+#include "coupler/contact/reaction_patch.hpp"
 
 namespace awj::coupler {
 
@@ -48,7 +49,7 @@ class PenaltyContact {
   void find_and_resolve_contacts(const ParticleInterface& particles, const SurfaceInterface& surface,
                                  const ContactParameters& parameters, double window, double reference);
   void carry_penetrations(const ParticleInterface& particles);
-  void scatter_reactions(const SurfaceInterface& surface);
+  void scatter_reactions(const ParticleInterface& particles, const SurfaceInterface& surface, bool spread);
   void count_particles_behind(const ParticleInterface& particles);
 
   FaceHash hash_;
@@ -69,6 +70,9 @@ class PenaltyContact {
   std::vector<double> penetration_, ignored_, stiffness_;  // per particle of this window
   std::vector<double> stiffness_time_;  // sqrt(mu/k) of its spring, 0: none
   std::vector<double> behind_depth_;    // > r: the centre is this far behind a face
+  // The contact point and normal of each active pair, for the reaction patch.
+  std::vector<double> point_x_, point_y_, point_z_, normal_x_, normal_y_, normal_z_;
+  ReactionPatch patch_;
   std::vector<int> behind_face_;        // that face, -1: none
   ContactResult result_;
   // Per particle, written by the parallel pass and summed by the serial one.

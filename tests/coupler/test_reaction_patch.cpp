@@ -1,0 +1,120 @@
+// The reaction of a particle larger than its faces, spread over the nodes
+// under it (coupler/contact/reaction_patch.hpp), through PenaltyContact.
+//
+// Reference: the documented weights w_n = A_n (1 - |x_n - c|^2 / r^2), summed
+// to 1 over the nodes within r that face the particle. On a flat grid with
+// the particle over a node, the loaded nodes are the lattice points within r
+// (a count), the weights sum to one (momentum: the node forces are minus the
+// particle's force to 1e-12) and their centre is the contact point (by
+// symmetry, to 1e-12 of the grid's size).
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "contact_test_meshes.hpp"
+#include "coupler/contact/penalty_contact.hpp"
+
+namespace awj::coupler {
+namespace {
+
+using testing::add_particle;
+using testing::make_grid_surface;
+
+constexpr double kSpacing = 0.01, kRadius = 0.05, kDepth = 0.01;
+
+SurfaceInterface flat_grid() {
+  std::mt19937 rng(1);
+  return make_grid_surface(40, 40, kSpacing, 0.0, 1.0, 0.0, rng);
+}
+
+// One particle pressed kDepth into the grid over the node at (0.2, 0.2).
+ParticleInterface pressed_particle() {
+  ParticleInterface p;
+  add_particle(p, {0.2, 0.2, kRadius - kDepth}, Eigen::Vector3d::Zero(), 1e-3, kRadius);
+  return p;
+}
+
+ContactParameters spreading() {
+  ContactParameters c{0.1, 0.0, 0.0};
+  c.spread_reaction = true;
+  return c;
+}
+
+TEST(ReactionPatch, ASpreadReactionLoadsTheNodesWithinTheRadiusAndKeepsMomentumAndCentre) {
+  const SurfaceInterface surface = flat_grid();
+  const ParticleInterface particle = pressed_particle();
+  PenaltyContact contact;
+  const ContactResult& r = contact.compute(particle, surface, spreading(), 1e-4);
+  ASSERT_EQ(r.active_pairs, 1);
+  const Eigen::Vector3d f(r.particle_fx[0], r.particle_fy[0], r.particle_fz[0]);
+  ASSERT_GT(f.z(), 0.0);
+  int loaded = 0, within = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  for (std::size_t n = 0; n < surface.node_count(); ++n) {
+    const Eigen::Vector3d x(surface.x[n], surface.y[n], surface.z[n]);
+    const Eigen::Vector3d fn(r.node_fx[n], r.node_fy[n], r.node_fz[n]);
+    within += (x - Eigen::Vector3d(0.2, 0.2, 0.0)).norm() < kRadius * (1 - 1e-9);
+    loaded += fn.norm() > 1e-9 * f.norm();  // the rim's nodes, at r to round-off, take ~1e-16 of it
+    sum += fn;
+    moment += fn.z() * x;
+  }
+  EXPECT_EQ(loaded, within);
+  EXPECT_GT(loaded, 60);  // about pi (r / h)^2 = 79 lattice points, less the rim
+  EXPECT_LT((sum + f).norm(), 1e-12 * f.norm());
+  EXPECT_NEAR(moment.x() / sum.z(), 0.2, 1e-12 * 0.4);
+  EXPECT_NEAR(moment.y() / sum.z(), 0.2, 1e-12 * 0.4);
+  // The node under the centre takes the largest share, 1 / sum_n (1 - rho_n^2) of it.
+  double weights = 0;
+  for (std::size_t n = 0; n < surface.node_count(); ++n) {
+    const double rho2 = (std::pow(surface.x[n] - 0.2, 2) + std::pow(surface.y[n] - 0.2, 2)) / (kRadius * kRadius);
+    if (rho2 < 1 - 1e-9) weights += 1 - rho2;
+  }
+  const std::size_t centre = 20 * 41 + 20;
+  EXPECT_NEAR(-r.node_fz[centre] / f.z(), 1.0 / weights, 1e-12);
+}
+
+TEST(ReactionPatch, FacesAsLargeAsTheParticleKeepTheShapeFunctions) {
+  // A face of 0.04 is not smaller than r / 1.5 = 0.033: the four corners of
+  // the contact face take it all, bitwise as without spreading.
+  std::mt19937 rng(1);
+  const SurfaceInterface coarse = make_grid_surface(10, 10, 0.04, 0.0, 1.0, 0.0, rng);
+  ParticleInterface p;
+  add_particle(p, {0.21, 0.19, kRadius - kDepth}, Eigen::Vector3d::Zero(), 1e-3, kRadius);
+  PenaltyContact spread, plain;
+  const ContactResult& a = spread.compute(p, coarse, spreading(), 1e-4);
+  const ContactResult& b = plain.compute(p, coarse, {0.1, 0.0, 0.0}, 1e-4);
+  ASSERT_EQ(a.active_pairs, 1);
+  EXPECT_EQ(a.node_fz, b.node_fz);
+  int loaded = 0;
+  for (double fz : a.node_fz) loaded += fz != 0;
+  EXPECT_EQ(loaded, 4);
+}
+
+TEST(ReactionPatch, TheFarSideOfAThinPlateTakesNothing) {
+  // A second grid 0.02 below, facing down (a plate thinner than the 0.05
+  // radius): its nodes are within r of the contact point but face away.
+  SurfaceInterface plate = flat_grid();
+  const std::size_t top = plate.node_count();
+  for (std::size_t n = 0; n < top; ++n) {
+    plate.x.push_back(plate.x[n]); plate.y.push_back(plate.y[n]); plate.z.push_back(-0.02);
+    plate.vx.push_back(0); plate.vy.push_back(0); plate.vz.push_back(0);
+    plate.mass.push_back(1.0);
+  }
+  const std::size_t faces = plate.faces.size();
+  for (std::size_t f = 0; f < faces; ++f) {
+    const auto q = plate.faces[f];
+    const int o = static_cast<int>(top);
+    plate.faces.push_back({q[0] + o, q[3] + o, q[2] + o, q[1] + o});  // reversed: normal -z
+  }
+  PenaltyContact contact;
+  const ContactResult& r = contact.compute(pressed_particle(), plate, spreading(), 1e-4);
+  ASSERT_EQ(r.active_pairs, 1);
+  double bottom = 0;
+  for (std::size_t n = top; n < plate.node_count(); ++n) bottom += std::abs(r.node_fz[n]);
+  EXPECT_EQ(bottom, 0.0);
+  EXPECT_LT(std::abs(r.total_force_on_surface.z() + r.particle_fz[0]), 1e-12 * r.particle_fz[0]);
+}
+
+}  // namespace
+}  // namespace awj::coupler
