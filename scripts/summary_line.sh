@@ -1,24 +1,37 @@
 #!/usr/bin/env bash
 # The line run_coupled.sh ends a finished run with: wall time, depth of
-# penetration, eroded volume, the signed energy residual against the energy
-# the run brought (coupler/coupling/energy_balance.hpp), energy created said
-# as such, particles that got through the contact, the abrasive's impacts, and
-# the coupler's warning.
+# penetration (mm and um) and the deepest it reached, eroded volume, plastic
+# work, where the energy the run brought went (the target, the jet's heat, the
+# contact), the signed energy residual against it
+# (coupler/coupling/energy_balance.hpp), energy created said as such,
+# particles that got through the contact, the abrasive's impacts, and the
+# coupler's warning.
 #   scripts/summary_line.sh OUT_DIR      reads OUT_DIR/*_summary.json, prints to stdout
 set -uo pipefail
 out=${1:?usage: summary_line.sh OUT_DIR}
 value() { [[ -f $1 ]] && sed -n "s/.*\"$2\": \([-+0-9.eE]*\).*/\1/p" "$1" | head -n 1; }
 wall=$(value "$out/coupler_summary.json" wall_seconds)
 depth=$(value "$out/fem_solver_summary.json" penetration_depth)
+deepest=$(value "$out/fem_solver_summary.json" penetration_depth_max)
 volume=$(value "$out/fem_solver_summary.json" eroded_volume)
+plastic=$(value "$out/fem_solver_summary.json" plastic_work)
+target=$(value "$out/coupler_summary.json" target_energy_gained)
+heat=$(value "$out/coupler_summary.json" jet_internal_energy_gained)
 error=$(value "$out/coupler_summary.json" relative_error)
 growth=$(value "$out/coupler_summary.json" relative_growth)
 scale=$(value "$out/coupler_summary.json" energy_scale)
 contact=$(value "$out/coupler_summary.json" contact_energy)
 behind=$(value "$out/coupler_summary.json" particles_behind)
 line="run_coupled.sh: done in $(awk -v w="${wall:-0}" 'BEGIN { printf "%.1f", w }') s"
-[[ -n $depth ]] && line+=$(awk -v d="$depth" 'BEGIN { printf ", depth of penetration %.4g mm", 1e3 * d }')
+[[ -n $depth ]] && line+=$(awk -v d="$depth" 'BEGIN { printf ", depth of penetration %.4g mm (%.4g um)", 1e3 * d, 1e6 * d }')
+[[ -n $deepest ]] && line+=$(awk -v d="$deepest" 'BEGIN { printf ", deepest %.4g mm", 1e3 * d }')
 [[ -n $volume ]] && line+=$(awk -v v="$volume" 'BEGIN { printf ", eroded volume %.4g mm^3", 1e9 * v }')
+[[ -n $plastic ]] && line+=$(awk -v w="$plastic" 'BEGIN { printf ", plastic work %.4g mJ", 1e3 * w }')
+# Where the energy went, in shares of what the run brought.
+if [[ -n $scale && -n $target && -n $heat ]]; then
+  line+=$(awk -v s="$scale" -v t="$target" -v h="$heat" -v c="${contact:-0}" 'BEGIN {
+    if (s > 0) printf ", of the energy brought %.1f %% went into the target, %.1f %% into the jet'"'"'s heat, %.1f %% into the contact", 100 * t / s, 100 * h / s, 100 * c / s }')
+fi
 if [[ -n $error ]]; then
   line+=$(awk -v e="$error" -v s="${scale:-0}" 'BEGIN { printf ", energy balance residual %+.2f %% of the %.4g J brought", 100 * e, s }')
   line+=$(awk -v c="${contact:-0}" -v s="${scale:-0}" 'BEGIN { if (c < 0) printf ", the contact CREATED %.4g J (%.2f %%)", -c, (s > 0 ? -100 * c / s : 0) }')

@@ -61,12 +61,16 @@ TEST(Stability, TheLastLineSaysEnergyCreatedByTheContactWithItsSign) {
   std::ofstream(out + "/coupler_summary.json")
       << "{\n  \"wall_seconds\": 1.5,\n  \"warning\": \"the coupled energy grew\",\n  \"results\": {\n"
          "    \"energy_balance\": {\n      \"jet_kinetic_energy_lost\": -2.8,\n      \"contact_energy\": -2.8,\n"
+         "      \"jet_internal_energy_gained\": 0.25,\n      \"target_energy_gained\": 0.5,\n"
          "      \"residual\": 0,\n      \"energy_scale\": 1.0,\n      \"relative_error\": 0,\n"
          "      \"energy_growth\": 2.8,\n      \"relative_growth\": 2.8\n    },\n    \"particles_behind\": 3\n  }\n}\n";
   const Result r = run(source_path("scripts/summary_line.sh") + " " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("energy balance residual +0.00 % of the 1 J brought"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("the contact CREATED 2.8 J (280.00 %)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("of the energy brought 50.0 % went into the target, 25.0 % into the jet's heat, -280.0 % into the contact"),
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("ENERGY CREATED +280.00 %"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("3 particle-windows behind the surface"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("run_coupled.sh: WARNING: the coupled energy grew"), std::string::npos) << r.output;
