@@ -115,11 +115,12 @@ void FluidDynamics::compute_grain_forces_with(Particles& q, const NeighbourGrid&
       gpx += vf * pj * dx; gpy += vf * pj * dy; gpz += vf * pj * dz;
       g1x += vf * dx; g1y += vf * dy; g1z += vf * dz;
     });
-    double fx = 0.0, fy = 0.0, fz = 0.0;
+    double fx = 0.0, fy = 0.0, fz = 0.0, relaxation_rate = 0.0;
     if (shepard > 0.0) {
       ux /= shepard; uy /= shepard; uz /= shepard;
       const double wx = ux - s.vx[a], wy = uy - s.vy[a], wz = uz - s.vz[a];
       const double drag = drag_factor(rho_f, std::sqrt(wx * wx + wy * wy + wz * wz), d);
+      relaxation_rate = drag / q.mass[sorted[a]];  // 1 / tau of the grain's slip
       const double pg = pw / shepard;
       fx = drag * wx - grain_volume * (gpx - pg * g1x);
       fy = drag * wy - grain_volume * (gpy - pg * g1y);
@@ -131,6 +132,11 @@ void FluidDynamics::compute_grain_forces_with(Particles& q, const NeighbourGrid&
     const std::uint32_t i = sorted[a];
     const double inv_m = 1.0 / q.mass[i];
     q.ax[i] = fx * inv_m; q.ay[i] = fy * inv_m; q.az[i] = fz * inv_m;
+    // The step must resolve the slip's relaxation time tau = m_g / (drag
+    // factor) too (explicit drag overshoots for dt > 2 tau): a grain has no
+    // sound speed, so its max |mu| holds h / tau, and the sound limit of
+    // time_step.hpp, cfl h / (c + max|mu|), becomes cfl tau.
+    max_abs_mu_[i] = s.h[a] * relaxation_rate;
   }
   }
   // The reactions, grain by grain in a fixed order: a water particle near two

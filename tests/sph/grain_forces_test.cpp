@@ -39,17 +39,18 @@ constexpr double kEnergyTolerance = 1e-4;
 
 const double kGrainVolume = std::numbers::pi * std::pow(kGrainDiameter, 3) / 6.0;
 
-Config water_with_grains(const Eigen::Vector3d& hi) {
+Config water_with_grains(const Eigen::Vector3d& hi, double diameter = kGrainDiameter) {
   Config config;
   FluidMaterial grain = abrasive_material();
-  grain.grain_diameter = kGrainDiameter;
+  grain.grain_diameter = diameter;
   config.materials.push_back(grain);
   config.blocks.push_back(FluidBlock{Eigen::Vector3d::Zero(), hi, kSpacing});
   return config;
 }
 
 // Appends one grain at x moving at v; the rates are recomputed with it.
-std::size_t add_grain(Solver& solver, const Eigen::Vector3d& x, const Eigen::Vector3d& v) {
+std::size_t add_grain(Solver& solver, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
+                      double diameter = kGrainDiameter) {
   Particles& q = solver.particles_mutable();
   const std::size_t g = q.size();
   q.resize(g + 1);
@@ -58,9 +59,9 @@ std::size_t add_grain(Solver& solver, const Eigen::Vector3d& x, const Eigen::Vec
   q.x[g] = x.x(); q.y[g] = x.y(); q.z[g] = x.z();
   q.vx[g] = v.x(); q.vy[g] = v.y(); q.vz[g] = v.z();
   q.rho[g] = kGrainDensity;
-  q.mass[g] = kGrainDensity * kGrainVolume;
+  q.mass[g] = kGrainDensity * std::numbers::pi * std::pow(diameter, 3) / 6.0;
   q.h[g] = q.h0[g] = solver.config().numerics.h_over_spacing * kSpacing;
-  q.radius[g] = 0.5 * kGrainDiameter;
+  q.radius[g] = 0.5 * diameter;
   solver.recompute_rates();
   return g;
 }
@@ -138,6 +139,22 @@ TEST(GrainForces, GrainsAtRestInWaterAtRestChangeNoWaterRateAndSetNoTimeStep) {
   // The garnet's 9030 m/s (Wang et al. 2010) sets no step: a grain has no sound speed.
   EXPECT_EQ(b.c[water], 0.0);
   EXPECT_NEAR(with.stable_dt() / alone.stable_dt(), 1.0, 1e-12);
+}
+
+TEST(GrainForces, TheStepResolvesTheDragRelaxationOfASmallFastGrain) {
+  // Reference: explicit drag is stable for dt < 2 tau, tau = m_g / (1/2
+  // rho_w C_D A |w|) the slip's relaxation time (1.2e-7 s for a 10 um
+  // garnet grain at 1000 m/s, C_D = 0.44 at Re = 1e4), shorter than the
+  // water's own step: the stable step is at most cfl tau, within the 2 % of
+  // the water's SPH density at the grain.
+  const double d = 1e-5, slip = 1000.0;
+  Solver solver(water_with_grains({3e-3, 3e-3, 3e-3}, d));
+  const double water_step = solver.stable_dt();
+  const std::size_t g = add_grain(solver, {1.5e-3, 1.5e-3, 1.5e-3}, {slip, 0, 0}, d);
+  const double tau = solver.particles().mass[g] / (0.5 * 1000.0 * 0.44 * 0.25 * std::numbers::pi * d * d * slip);
+  const double cfl = solver.config().numerics.cfl;
+  ASSERT_LT(cfl * tau, water_step);
+  EXPECT_NEAR(solver.stable_dt() / (cfl * tau), 1.0, kDragTolerance);
 }
 
 TEST(GrainColumn, CarriesTheAbrasiveVolumeFractionAsGrainsInsideTheColumn) {
