@@ -74,6 +74,7 @@ double abrasive_density(const cases::SphCase& s) {
 /// mixture velocity and the volume flows of water and abrasive.
 struct CuttingJet {
   double speed, volume_flow;
+  double abrasive_volume_fraction;  // Q_a / (Q_a + Q_w) (sph_solver/jet_conditions.hpp)
 };
 CuttingJet cutting_jet(const cases::SphCase& s) {
   const auto& c = s.cutting();
@@ -83,8 +84,9 @@ CuttingJet cutting_jet(const cases::SphCase& s) {
                             c.orifice_diameter() * v0;
   const double v_mix = c.momentum_transfer_efficiency() * c.velocity_coefficient() * v0 /
                        (1 + c.abrasive_mass_flow() / water_flow);
-  const double q = water_flow / rho_w + (s.has_abrasive() ? c.abrasive_mass_flow() / abrasive_density(s) : 0);
-  return {v_mix, q};
+  const double q_a = s.has_abrasive() ? c.abrasive_mass_flow() / abrasive_density(s) : 0;
+  const double q = water_flow / rho_w + q_a;
+  return {v_mix, q, q_a / q};
 }
 
 /// Particles an inlet emits by `end`: a disc per layer, a layer every dp / v.
@@ -112,10 +114,21 @@ Sph estimate_particles(const cases::Case& c, CaseEstimate& e) {
     out.max_spacing = std::max(out.max_spacing, dp);
     add(e, name + ": fluid particles", name + ".spacing", count, bytes);
   };
+  // Abrasive grains (sph_solver/jet_generator.hpp): phi V / V_g of them in a
+  // column of volume V, besides its water sites.
+  const double grain = s.has_abrasive() ? s.abrasive().grain_diameter() : 0.0;
+  auto add_grains = [&](const std::string& name, double phi, double diameter, double length) {
+    if (!(grain > 0) || !(phi > 0)) return;
+    const double count = std::round(phi * std::numbers::pi / 4 * diameter * diameter * length /
+                                    (std::numbers::pi / 6 * grain * grain * grain));
+    out.fluid += count;
+    add(e, name + ": abrasive grains", "sph.abrasive.grain_diameter", count, bytes);
+  };
   for (int i = 0; i < s.jet_size(); ++i) {
     const auto& j = s.jet(i);
     source("sph.jet[" + std::to_string(i) + "]", disc_points(j.diameter(), j.spacing()) * std::round(j.length() / j.spacing()),
            j.spacing(), j.speed() + norm(j.traverse_velocity()));
+    add_grains("sph.jet[" + std::to_string(i) + "]", j.abrasive_volume_fraction(), j.diameter(), j.length());
   }
   for (int i = 0; i < s.inlet_size(); ++i) {
     const auto& j = s.inlet(i);
@@ -136,6 +149,8 @@ Sph estimate_particles(const cases::Case& c, CaseEstimate& e) {
                               c.end_time())
             : disc_points(cut.mixing_tube_diameter(), dp) * std::round(cut.column_length() / dp);
     source("sph.cutting", count, dp, jet.speed + cut.traverse_speed());
+    if (cut.form() == cases::CuttingConditions::COLUMN)
+      add_grains("sph.cutting", jet.abrasive_volume_fraction, cut.mixing_tube_diameter(), cut.column_length());
   }
   for (int i = 0; i < s.block_size(); ++i) {
     const auto& b = s.block(i);

@@ -6,7 +6,10 @@ case, and for every run whether it is a correct run or a clear stop.
 What: runs cases/jet_on_plate over the coupling window scale, the penalty
 scale, the SPH CFL number, the FEM step scale, the jet speed, the artificial
 viscosity and the particle spacing, and cases/awjm_coarse_100MPa over the
-window scale, each through ./run_coupled.sh; then writes one table.
+window scale and, for its abrasive grains, the pump pressure, the grain
+diameter, the penalty scale, the SPH CFL, the grains' contact damping, the
+spread reaction, the artificial viscosity and the target model, each through
+./run_coupled.sh; then writes one table.
 
 Sample runs:
     scripts/stability_matrix.py                     # every row, about 20 minutes on 2 cores
@@ -125,6 +128,23 @@ def awjm_rows():
         if text == base and s != 1:
             text = replace_once(base, r"coupling \{", f"coupling {{\n  window {{ scale: {s} }}")
         rows.append(("window scale", str(s), text, None))
+    # The abrasive grains (the case carries them) at the ends of what the
+    # checker accepts, and the contact and target options around them.
+    def grains(axis, label, edits):
+        text = base
+        for pattern, replacement in edits:
+            text = replace_once(text, pattern, replacement)
+        rows.append(("grains, " + axis, label, text, None))
+    grains("pump pressure", "690 MPa", [(r"pump_pressure: 100e6", "pump_pressure: 690e6")])
+    for d in ("0.05e-3", "0.39e-3"):  # at 0.01 mm the 6 mm column holds 213 562 grains
+        grains("grain diameter", f"{float(d) * 1e3:g} mm", [(r"grain_diameter: 0\.18e-3", f"grain_diameter: {d}")])
+    grains("penalty scale", "1", [(r"penalty_scale: 0\.1", "penalty_scale: 1")])
+    grains("SPH CFL", "0.5", [(r"cfl: 0\.2", "cfl: 0.5")])
+    grains("solid damping ratio", "1", [(r"penalty_scale: 0\.1", "penalty_scale: 0.1 solid_damping_ratio: 1")])
+    grains("spread reaction", "off", [(r"penalty_scale: 0\.1", "penalty_scale: 0.1 spread_reaction: false")])
+    grains("artificial viscosity", "alpha 0.1", [
+        (r"alpha: 1\.0 beta: 2\.0 \}", "alpha: 0.1 beta: 0 density_diffusion: 0.1 }\n  water { pressure_cutoff: 0 }")])
+    grains("target model", "Johnson-Cook", [(r"  plastic \{ \}", "  johnson_cook { }")])
     return rows
 
 

@@ -45,6 +45,21 @@ sph {
 }
 )";
 
+TEST(CaseEstimate, AGrainColumnCountsItsGrains) {
+  // cases/awjm_coarse_100MPa.textproto: besides its water sites, the 6 mm
+  // column in the 1.02 mm tube holds round(phi_a V / V_g) = 37 grains of
+  // 0.18 mm (phi_a = 0.0228, docs/awjm.md); grains of 0.018 mm, a thousand
+  // times as many.
+  cases::Case c = source_case("awjm_coarse_100MPa.textproto");
+  const double with_grains = estimate_case(c).fluid_particles;
+  c.mutable_sph()->mutable_abrasive()->set_grain_diameter(0.0);
+  const double water = estimate_case(c).fluid_particles;
+  EXPECT_NEAR(with_grains - water, 37, 0.5);
+  c.mutable_sph()->mutable_abrasive()->set_grain_diameter(0.018e-3);
+  // phi_a V / V_g = 0.02279 x 4.903 mm^3 / 3.054e-6 mm^3 = 36 590, to the 4 digits of phi_a.
+  EXPECT_NEAR(estimate_case(c).fluid_particles - water, 36590, 1e-3 * 36590);
+}
+
 TEST(CaseEstimate, RunOfMoreThanABillionStepsIsRefusedAtEndTime) {
   // 0.1 s at cfl h / c0 = 0.2 x 1.3e-6 / 20000 = 1.3e-11 s: 7.7e9 steps.
   std::string text = replace(kSmallBlock, "end_time: 1e-6", "end_time: 0.1");
