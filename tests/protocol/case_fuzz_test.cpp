@@ -45,13 +45,14 @@ std::vector<SourceCase> source_cases() {
     out.push_back({entry.path().string(), text.str()});
   }
   std::sort(out.begin(), out.end(), [](const SourceCase& a, const SourceCase& b) { return a.path < b.path; });
-  // The optional blocks no case in cases/ writes: the surface support, the
-  // Riemann SPH and Johnson-Cook damage, so that their fields are mutated too.
+  // The optional blocks and fields no case in cases/ writes: the surface
+  // support, the grains' contact damping, the Riemann SPH and Johnson-Cook
+  // damage, so that their fields are mutated too.
   const std::string path = (fs::temp_directory_path() / "awj_fuzz_optional_blocks.textproto").string();
   const std::string text = R"(title: "optional_blocks"
 end_time: 1e-7
 coupling {
-  contact { penalty_scale: 0.1 surface_support: true }
+  contact { penalty_scale: 0.1 surface_support: true solid_damping_ratio: 0.5 spread_reaction: false }
 }
 sph {
   water { pressure_cutoff: 0 }
