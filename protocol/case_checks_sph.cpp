@@ -51,7 +51,7 @@ void check_sph_materials(const Checker& k, const Scope& s) {
 
 // Abrasive grains (sph_solver/grain_forces.cpp) are point particles in the
 // water's kernel: no larger than its smoothing length h (Robinson, Ramaioli &
-// Luding 2014), made in jet columns, outside walls and XSPH.
+// Luding 2014), outside walls and XSPH.
 void check_grains(const Checker& k, const Scope& s) {
   if (!k.has(s, "abrasive")) return;
   const Scope a = k.child(s, "abrasive", false);
@@ -71,17 +71,13 @@ void check_grains(const Checker& k, const Scope& s) {
     Scope j = k.element(s, "jet", i);
     smaller_than_h(j, dynamic_cast<const cases::JetColumn*>(j.msg)->spacing());
   }
+  for (int i = 0; i < k.count(s, "inlet"); ++i) {
+    Scope j = k.element(s, "inlet", i);
+    smaller_than_h(j, dynamic_cast<const cases::JetInlet*>(j.msg)->spacing());
+  }
   if (k.has(s, "cutting")) {
     Scope c = k.child(s, "cutting", false);
-    const auto& cutting = *dynamic_cast<const cases::CuttingConditions*>(c.msg);
-    if (cutting.form() != cases::CuttingConditions::COLUMN) {
-      k.fail(k.line_of(c, "form"), k.dotted(c, "form"), cases::CuttingConditions::Form_Name(cutting.form()),
-             "inlets do not emit grains" + why + ": use 'form: COLUMN', or leave grain_diameter out");
-    }
-    smaller_than_h(c, cutting.spacing());
-  }
-  if (k.count(s, "inlet") > 0) {
-    k.fail(k.line_of(s, "inlet", 0), k.dotted(s, "inlet"), "", "inlets do not emit grains" + why + ": use jet columns, or leave grain_diameter out");
+    smaller_than_h(c, dynamic_cast<const cases::CuttingConditions*>(c.msg)->spacing());
   }
   if (k.count(s, "wall") > 0) {
     k.fail(k.line_of(s, "wall", 0), k.dotted(s, "wall"), "", "grains do not interact with SPH walls" + why + ": leave the walls or grain_diameter out");

@@ -114,21 +114,22 @@ Sph estimate_particles(const cases::Case& c, CaseEstimate& e) {
     out.max_spacing = std::max(out.max_spacing, dp);
     add(e, name + ": fluid particles", name + ".spacing", count, bytes);
   };
-  // Abrasive grains (sph_solver/jet_generator.hpp): phi V / V_g of them in a
-  // column of volume V, besides its water sites.
+  // Abrasive grains (sph_solver/jet_generator.hpp, jet_inlet.hpp), besides
+  // the water sites: the abrasive volume of a source over V_g = pi d^3 / 6,
+  // phi V in a column of volume V, m_a t / rho_a from an inlet.
   const double grain = s.has_abrasive() ? s.abrasive().grain_diameter() : 0.0;
-  auto add_grains = [&](const std::string& name, double phi, double diameter, double length) {
-    if (!(grain > 0) || !(phi > 0)) return;
-    const double count = std::round(phi * std::numbers::pi / 4 * diameter * diameter * length /
-                                    (std::numbers::pi / 6 * grain * grain * grain));
+  auto add_grains = [&](const std::string& name, double abrasive_volume) {
+    if (!(grain > 0) || !(abrasive_volume > 0)) return;
+    const double count = std::round(abrasive_volume / (std::numbers::pi / 6 * grain * grain * grain));
     out.fluid += count;
     add(e, name + ": abrasive grains", "sph.abrasive.grain_diameter", count, bytes);
   };
+  auto column_volume = [](double diameter, double length) { return std::numbers::pi / 4 * diameter * diameter * length; };
   for (int i = 0; i < s.jet_size(); ++i) {
     const auto& j = s.jet(i);
     source("sph.jet[" + std::to_string(i) + "]", disc_points(j.diameter(), j.spacing()) * std::round(j.length() / j.spacing()),
            j.spacing(), j.speed() + norm(j.traverse_velocity()));
-    add_grains("sph.jet[" + std::to_string(i) + "]", j.abrasive_volume_fraction(), j.diameter(), j.length());
+    add_grains("sph.jet[" + std::to_string(i) + "]", j.abrasive_volume_fraction() * column_volume(j.diameter(), j.length()));
   }
   for (int i = 0; i < s.inlet_size(); ++i) {
     const auto& j = s.inlet(i);
@@ -138,6 +139,7 @@ Sph estimate_particles(const cases::Case& c, CaseEstimate& e) {
     const double duration = j.has_stop_time() ? std::min(j.stop_time(), c.end_time()) : c.end_time();
     source("sph.inlet[" + std::to_string(i) + "]", inlet_particles(d, j.spacing(), j.speed(), duration), j.spacing(),
            j.speed() + norm(j.traverse_velocity()));
+    if (s.has_abrasive()) add_grains("sph.inlet[" + std::to_string(i) + "]", j.abrasive_mass_flow() * duration / abrasive_density(s));
   }
   if (s.has_cutting()) {
     const auto& cut = s.cutting();
@@ -150,7 +152,9 @@ Sph estimate_particles(const cases::Case& c, CaseEstimate& e) {
             : disc_points(cut.mixing_tube_diameter(), dp) * std::round(cut.column_length() / dp);
     source("sph.cutting", count, dp, jet.speed + cut.traverse_speed());
     if (cut.form() == cases::CuttingConditions::COLUMN)
-      add_grains("sph.cutting", jet.abrasive_volume_fraction, cut.mixing_tube_diameter(), cut.column_length());
+      add_grains("sph.cutting", jet.abrasive_volume_fraction * column_volume(cut.mixing_tube_diameter(), cut.column_length()));
+    else if (s.has_abrasive())
+      add_grains("sph.cutting", cut.abrasive_mass_flow() * c.end_time() / abrasive_density(s));
   }
   for (int i = 0; i < s.block_size(); ++i) {
     const auto& b = s.block(i);

@@ -74,18 +74,21 @@ void validate_material(const FluidMaterial& m, const std::string& field) {
 // What the grain model (grain_forces.cpp) is made for: grains smaller than
 // the water's smoothing length, which the kernel averages over (the
 // point-particle assumption of SPH-DEM, Robinson, Ramaioli & Luding 2014,
-// Int. J. Multiphase Flow 59:121), carried by the water of jet columns.
+// Int. J. Multiphase Flow 59:121), carried by the water of jets and inlets.
 void validate_grains(const Config& config) {
   if (config.materials[kWater].is_grain())
     reject("materials[0].grain_diameter", config.materials[kWater].grain_diameter, "the water cannot be grains");
   if (!config.has_grains()) return;
   const double d = config.materials[kAbrasive].grain_diameter;
   if (!config.walls.empty()) reject("walls.size()", static_cast<double>(config.walls.size()), "grains do not interact with walls: no walls with abrasive grains");
-  if (!config.inlets.empty()) reject("inlets.size()", static_cast<double>(config.inlets.size()), "inlets do not emit grains: use jet columns with abrasive grains");
   if (config.numerics.xsph > 0.0) reject("numerics.xsph", config.numerics.xsph, "must be 0 with abrasive grains");
   for (std::size_t j = 0; j < config.jets.size(); ++j) {
     const double h = config.numerics.h_over_spacing * config.jets[j].spacing;
     if (d > h) reject("jets[" + std::to_string(j) + "].spacing * h_over_spacing", h, "must be at least the grain diameter");
+  }
+  for (std::size_t k = 0; k < config.inlets.size(); ++k) {
+    const double h = config.numerics.h_over_spacing * config.inlets[k].spacing;
+    if (d > h) reject("inlets[" + std::to_string(k) + "].spacing * h_over_spacing", h, "must be at least the grain diameter");
   }
   for (std::size_t b = 0; b < config.blocks.size(); ++b) {
     const double h = config.numerics.h_over_spacing * config.blocks[b].spacing;

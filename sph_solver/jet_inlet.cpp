@@ -11,7 +11,8 @@ namespace awj::sph {
 namespace {
 
 double abrasive_volume_fraction(const JetInlet& inlet, const Config& config) {
-  if (!(inlet.abrasive_mass_flow > 0.0)) return 0.0;
+  // Grains are emitted apart (emit_grains): no lattice site is abrasive.
+  if (!(inlet.abrasive_mass_flow > 0.0) || config.has_grains()) return 0.0;
   const double q_water = inlet.water_mass_flow / config.water().reference_density();
   const double q_abrasive = inlet.abrasive_mass_flow / config.materials.at(kAbrasive).reference_density();
   return q_abrasive / (q_abrasive + q_water);
@@ -23,7 +24,8 @@ InletEmitter::InletEmitter(const JetInlet& inlet, const Config& config, std::uin
     : inlet_(inlet),
       section_(disc_lattice(inlet.diameter, inlet.spacing)),
       phi_(abrasive_volume_fraction(inlet, config)),
-      stream_(phi_, seed) {
+      stream_(phi_, seed),
+      grain_engine_(seed) {
   perpendicular_basis(inlet.direction, u_, w_);
   period_ = inlet.spacing / inlet.speed;
   const double n = static_cast<double>(section_.size());
@@ -36,7 +38,16 @@ InletEmitter::InletEmitter(const JetInlet& inlet, const Config& config, std::uin
     rho_abrasive_ = abrasive.reference_density();
     radius_abrasive_ = contact_radius(abrasive, inlet.spacing);
   }
-  const double q_total = inlet.water_mass_flow / rho_water_ + (phi_ > 0.0 ? inlet.abrasive_mass_flow / rho_abrasive_ : 0.0);
+  if (config.has_grains() && inlet.abrasive_mass_flow > 0.0) {
+    const FluidMaterial& grain = config.materials[kAbrasive];
+    const double d = grain.grain_diameter;
+    rho_abrasive_ = grain.reference_density();
+    grain_mass_ = rho_abrasive_ * std::numbers::pi * d * d * d / 6.0;
+    grain_radius_ = 0.5 * d;
+    grains_per_layer_ = inlet.abrasive_mass_flow * period_ / grain_mass_;
+  }
+  const double q_total = inlet.water_mass_flow / rho_water_ +
+                         (phi_ > 0.0 || grains_per_layer_ > 0.0 ? inlet.abrasive_mass_flow / rho_abrasive_ : 0.0);
   equivalent_diameter_ = full_density_diameter(q_total, inlet.speed);
   h_ = config.numerics.h_over_spacing * inlet.spacing;
   layer_material_.resize(section_.size());
@@ -66,9 +77,35 @@ std::size_t InletEmitter::emit(double t, Particles& q, std::int64_t& next_id) {
       q.radius[k] = abrasive ? radius_abrasive_ : radius_water_;
     }
     added += section_.size();
+    const std::size_t before = q.size();
+    emit_grains(centre, velocity, q, next_id);
+    added += q.size() - before;
     ++layers_;
   }
   return added;
+}
+
+void InletEmitter::emit_grains(const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity, Particles& q,
+                               std::int64_t& next_id) {
+  if (!(grains_per_layer_ > 0.0)) return;
+  const auto due = static_cast<std::uint64_t>(std::llround(grains_per_layer_ * static_cast<double>(layers_ + 1)));
+  const double radius = 0.5 * inlet_.diameter;
+  const std::size_t first = q.size();
+  q.resize(first + (due - grains_));
+  for (std::size_t k = first; grains_ < due; ++k, ++grains_) {
+    const double r = radius * std::sqrt(uniform_unit(grain_engine_));
+    const double angle = 2.0 * std::numbers::pi * uniform_unit(grain_engine_);
+    const double ahead = inlet_.spacing * uniform_unit(grain_engine_);
+    const Eigen::Vector3d x = centre + r * std::cos(angle) * u_ + r * std::sin(angle) * w_ + ahead * inlet_.direction;
+    q.id[k] = next_id++;
+    q.material[k] = kAbrasive;
+    q.x[k] = x.x(); q.y[k] = x.y(); q.z[k] = x.z();
+    q.vx[k] = velocity.x(); q.vy[k] = velocity.y(); q.vz[k] = velocity.z();
+    q.rho[k] = rho_abrasive_;
+    q.mass[k] = grain_mass_;
+    q.h[k] = q.h0[k] = h_;
+    q.radius[k] = grain_radius_;
+  }
 }
 
 }  // namespace awj::sph

@@ -34,6 +34,12 @@ namespace awj::sph {
 /// / (pi speed)) that carries the flows at full density, the particles carry
 /// less mass than their lattice volume holds (a sparser jet); at D_eq they
 /// match it (equivalent_diameter()).
+/// With abrasive grains (Config::has_grains) every site is water, of mass
+/// water_mass_flow T / N, and after layer k the inlet has emitted
+/// round(abrasive_mass_flow (k + 1) T / m_g) grains of mass m_g = rho_a pi
+/// d^3 / 6 in all: those due with layer k are drawn uniformly in the disc and
+/// up to one spacing ahead of it (std::mt19937_64 with the inlet's seed,
+/// uniform_unit), inside the water emitted before, moving with it.
 class InletEmitter {
  public:
   InletEmitter(const JetInlet& inlet, const Config& config, std::uint64_t seed);
@@ -50,6 +56,7 @@ class InletEmitter {
   /// Diameter of a full-density column carrying the same mass flows.
   double equivalent_diameter() const { return equivalent_diameter_; }
   long long layers_emitted() const { return layers_; }
+  std::uint64_t grains_emitted() const { return grains_; }
 
  private:
   JetInlet inlet_;
@@ -60,6 +67,11 @@ class InletEmitter {
   MaterialStream stream_;
   std::vector<std::uint8_t> layer_material_;
   long long layers_ = 0;
+  // Abrasive grains instead of abrasive sites (0 grains per layer: none).
+  double grains_per_layer_ = 0, grain_mass_ = 0, grain_radius_ = 0;
+  std::mt19937_64 grain_engine_;
+  std::uint64_t grains_ = 0;
+  void emit_grains(const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity, Particles& q, std::int64_t& next_id);
 };
 
 }  // namespace awj::sph

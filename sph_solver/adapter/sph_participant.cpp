@@ -60,10 +60,16 @@ void SphParticipant::configure(const wire::Welcome& w) {
   for (std::size_t j = 0; j < solver_->inlets().size(); ++j) {
     const InletEmitter& e = solver_->inlets()[j];
     const JetInlet& in = config.inlets[j];
+    char abrasive[96];
+    if (config.has_grains())
+      std::snprintf(abrasive, sizeof abrasive, "%.4g abrasive grains per layer", in.abrasive_mass_flow * e.layer_period() /
+                    (config.materials[kAbrasive].reference_density() * M_PI / 6 * std::pow(config.materials[kAbrasive].grain_diameter, 3)));
+    else
+      std::snprintf(abrasive, sizeof abrasive, "abrasive count fraction %.4g", e.abrasive_count_fraction());
     std::fprintf(stderr, "%s: inlet %zu: emits water %.6g kg/s, abrasive %.6g kg/s: %zu sites per layer every %.4g s, "
-                 "abrasive count fraction %.4g; full-density diameter %.4g m, disc %.4g m\n",
+                 "%s; full-density diameter %.4g m, disc %.4g m\n",
                  name().c_str(), j, in.water_mass_flow, in.abrasive_mass_flow, e.sites_per_layer(), e.layer_period(),
-                 e.abrasive_count_fraction(), e.equivalent_diameter(), in.diameter);
+                 abrasive, e.equivalent_diameter(), in.diameter);
   }
   write_snapshot();
   append_history();

@@ -82,7 +82,7 @@ TEST(SphCase, TheSurfaceSupportOnACoarseJetIsRefusedNamingTheSpacingThatWouldDo)
 }
 
 // Abrasive grains (sph_solver/grain_forces.cpp) are point particles within
-// the water's kernel: no larger than h, in jet columns, without walls or XSPH.
+// the water's kernel: no larger than h, without walls or XSPH.
 TEST(SphCase, GrainsLargerThanTheSmoothingLengthAreRefusedNamingTheSpacingThatWouldDo) {
   // The jet's h = 1.3 x 0.1 mm is below the 0.18 mm grain.
   expect_refused(replace(kValid, "abrasive { }", "abrasive { grain_diameter: 0.18e-3 }"), "8:",
@@ -91,14 +91,13 @@ TEST(SphCase, GrainsLargerThanTheSmoothingLengthAreRefusedNamingTheSpacingThatWo
                  "at least 0.0001384615385 m, or smaller grains");
 }
 
-TEST(SphCase, GrainsWithAnInletAWallOrXsphAreRefused) {
+TEST(SphCase, GrainsFinerThanAnInletsSmoothingLengthAWallOrXsphAreRefused) {
   std::string grains = replace(kValid, "abrasive { }", "abrasive { grain_diameter: 0.18e-3 }");
   grains = replace(grains, "speed: 300 spacing: 1e-4 abrasive", "speed: 300 spacing: 2e-4 abrasive");
-  expect_refused(grains, "11:", "sph.inlet: inlets do not emit grains");
-  const std::string no_inlet = replace(grains, "  inlet { centre { x: 0 y: 0 z: 2e-3 } direction { x: 0 y: 0 z: -1 } speed: 300 spacing: 1e-4\n"
-                                               "          water_mass_flow: 0.02 abrasive_mass_flow: 0.002 }\n", "");
-  expect_refused(no_inlet, "10:", "sph.wall: grains do not interact with SPH walls");
-  const std::string no_wall = replace(no_inlet, "  wall { origin { x: 0 y: 0 z: 0 } edge_u { x: 1e-3 y: 0 z: 0 } edge_v { x: 0 y: 1e-3 z: 0 } spacing: 1e-4 }\n", "");
+  expect_refused(grains, "11:", "sph.inlet[0].spacing = 0.0001: too fine for the grains");
+  const std::string coarse_inlet = replace(grains, "speed: 300 spacing: 1e-4\n", "speed: 300 spacing: 2e-4\n");
+  expect_refused(coarse_inlet, "10:", "sph.wall: grains do not interact with SPH walls");
+  const std::string no_wall = replace(coarse_inlet, "  wall { origin { x: 0 y: 0 z: 0 } edge_u { x: 1e-3 y: 0 z: 0 } edge_v { x: 0 y: 1e-3 z: 0 } spacing: 1e-4 }\n", "");
   const std::string accepted = replace(no_wall, "block { region { lo { x: 0 y: 0 z: 0 } hi { x: 1e-3 y: 1e-3 z: 1e-3 } } spacing: 1e-4 }",
                                        "block { region { lo { x: 0 y: 0 z: 0 } hi { x: 1e-3 y: 1e-3 z: 1e-3 } } spacing: 2e-4 }");
   EXPECT_NO_THROW(parse_case(accepted, "grains"));

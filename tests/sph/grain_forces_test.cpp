@@ -24,6 +24,7 @@
 #include <stdexcept>
 
 #include "sph_solver/jet_generator.hpp"
+#include "sph_solver/jet_inlet.hpp"
 #include "sph_solver/material_eos.hpp"
 #include "sph_solver/solver.hpp"
 
@@ -186,6 +187,39 @@ TEST(GrainColumn, CarriesTheAbrasiveVolumeFractionAsGrainsInsideTheColumn) {
   EXPECT_EQ(generate_initial_particles(config).x, q.x);
 }
 
+TEST(GrainInlet, EmitsTheAbrasiveMassFlowAsGrainsInsideTheJet) {
+  // Reference: mass conservation. After t the inlet has emitted the water
+  // flow's m_w t within one layer and round(m_a (k + 1) T / m_g) grains after
+  // layer k, so m_a t within one grain and one layer's worth.
+  Config config = water_with_grains({1e-3, 1e-3, 1e-3});
+  config.blocks.clear();
+  const double water_flow = 0.02, abrasive_flow = 0.002, speed = 300.0, diameter = 1e-3;
+  config.inlets.push_back(JetInlet{Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), diameter, speed, kSpacing,
+                                   water_flow, abrasive_flow});
+  InletEmitter inlet(config.inlets[0], config, 7);
+  Particles q;
+  std::int64_t next = 0;
+  const double t = 1e-3;  // 1200 layers, 160 grains
+  inlet.emit(t, q, next);
+  double water = 0, grains = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (q.material[i] == kWater) {
+      water += q.mass[i];
+      continue;
+    }
+    grains += q.mass[i];
+    EXPECT_LE(std::hypot(q.x[i], q.y[i]), 0.5 * diameter);
+    EXPECT_DOUBLE_EQ(q.vz[i], -speed);
+    EXPECT_DOUBLE_EQ(q.radius[i], 0.5 * kGrainDiameter);
+  }
+  const double period = kSpacing / speed, layers = static_cast<double>(inlet.layers_emitted());
+  const double grain_mass = kGrainDensity * kGrainVolume;
+  EXPECT_NEAR(water, water_flow * layers * period, 1e-12 * water);
+  EXPECT_EQ(inlet.grains_emitted(), static_cast<std::uint64_t>(std::llround(abrasive_flow * layers * period / grain_mass)));
+  EXPECT_NEAR(grains, abrasive_flow * t, grain_mass + abrasive_flow * period);
+  EXPECT_GT(inlet.grains_emitted(), 100u);
+}
+
 TEST(GrainColumn, TheConfigurationRefusesWhatGrainsCannotDo) {
   Config base = water_with_grains({1e-3, 1e-3, 1e-3});
   base.blocks.clear();
@@ -197,8 +231,8 @@ TEST(GrainColumn, TheConfigurationRefusesWhatGrainsCannotDo) {
   Config walls = base;
   walls.walls.push_back(Wall{Eigen::Vector3d(-1e-3, -1e-3, -3e-3), Eigen::Vector3d(2e-3, 0, 0), Eigen::Vector3d(0, 2e-3, 0), kSpacing});
   EXPECT_THROW(validate_config(walls), std::invalid_argument);
-  Config inlet = base;
-  inlet.inlets.push_back(JetInlet{Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), 1e-3, 300.0, kSpacing, 0.01, 0.001});
+  Config inlet = base;  // an inlet finer than the grains
+  inlet.inlets.push_back(JetInlet{Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), 1e-3, 300.0, 0.1e-3, 0.01, 0.001});
   EXPECT_THROW(validate_config(inlet), std::invalid_argument);
   Config xsph = base;
   xsph.numerics.xsph = 0.5;
