@@ -129,6 +129,66 @@ TEST(JetOnWall, ForceErrorFallsAsTheResolutionIsRefined) {
   }
 }
 
+// An inviscid, nearly incompressible jet that strikes a wall turns and leaves
+// along it at its own speed (Bernoulli: the pressure of the free sheet is the
+// ambient one), and makes no heat. The low-dissipation numerics of
+// docs/stability.md: artificial viscosity alpha = 0.01 with beta = 0,
+// density diffusion 0.1, and h = 1.6 spacings, whose larger kernel keeps the
+// thin sheet ordered (at h = 1.3 its heating in the last third of the run was
+// 17.5 % of the inflow; here 7.4 %). References (the acceptance
+// bounds): the mass-weighted radial speed of the particles within 0.25 mm of
+// r = 3 D, over the last five snapshots, at least 0.9 of the jet speed; the
+// jet's heat, internal energy gained (what stays and what left) over the
+// kinetic energy that entered, at most 10 %, over the whole run and over its
+// last third (the steady state).
+TEST(JetOnWall, AtLowDissipationTheSheetKeepsTheJetsSpeedAndTheJetItsEnergy) {
+  constexpr double kOutflowFraction = 0.9, kHeatFraction = 0.10;
+  const std::string base_file = source_path("cases/jet_on_wall.textproto");
+  const cases::Case c = protocol::load_case(base_file);
+  const double speed = c.sph().inlet(0).speed(), radius = 3 * c.sph().inlet(0).diameter();
+  std::string text = read_text(base_file);
+  const std::string water = "  water { pressure_cutoff: 0 }\n";
+  const auto at = text.find(water);
+  ASSERT_NE(at, std::string::npos) << "cases/jet_on_wall.textproto must set " << water;
+  text.insert(at + water.size(), "  numerics { alpha: 0.01 beta: 0 density_diffusion: 0.1 h_over_spacing: 1.6 }\n");
+  const std::string out = fresh_out_dir("jet_on_wall_low_dissipation");
+  const std::string case_file = out + "/jet_on_wall_low_dissipation.textproto";
+  std::ofstream(case_file) << text;
+  const Result r = run_sph_alone(case_file, out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  const std::vector<Snapshot> snapshots = read_snapshots(out, "sph", {"velocity", "mass"});
+  ASSERT_GE(snapshots.size(), 5u);
+  double outflow = 0;
+  for (std::size_t k = snapshots.size() - 5; k < snapshots.size(); ++k) {
+    const Snapshot& s = snapshots[k];
+    const std::vector<double>& v = s.field.at("velocity");
+    const std::vector<double>& m = s.field.at("mass");
+    double mass = 0, momentum = 0;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const double x = s.xyz[3 * i], y = s.xyz[3 * i + 1], rr = std::hypot(x, y);
+      if (std::abs(rr - radius) >= 0.25e-3) continue;
+      mass += m[i];
+      momentum += m[i] * (v[3 * i] * x + v[3 * i + 1] * y) / rr;
+    }
+    ASSERT_GT(mass, 0) << "no sheet at r = 3 D at t = " << s.time;
+    outflow += momentum / mass / 5;
+  }
+  const auto h = read_csv(out + "/sph_history.csv");
+  auto heat = [&](std::size_t i) {
+    return h.at("internal_energy")[i] + h.at("removed_internal_energy")[i] - h.at("emitted_internal_energy")[i];
+  };
+  const std::size_t last = h.at("time").size() - 1, third = 2 * last / 3;
+  const double inflow = h.at("emitted_kinetic_energy")[last];
+  const double heat_all = heat(last) / inflow;
+  const double heat_late = (heat(last) - heat(third)) / (inflow - h.at("emitted_kinetic_energy")[third]);
+  std::printf("radial outflow at r = 3 D: %.3f of the jet speed; heat %.1f %% of the inflow, %.1f %% in the last third\n",
+              outflow / speed, 100 * heat_all, 100 * heat_late);
+  EXPECT_GE(outflow / speed, kOutflowFraction);
+  EXPECT_LE(heat_all, kHeatFraction);
+  EXPECT_LE(heat_late, kHeatFraction);
+}
+
 // Dam break, Martin & Moyce (1952), column of width a and height 2a: the
 // surge front Z = x_front / a against T = t sqrt(2 g / a) and their measured
 // curve (linear between their points). x_front = the largest particle x plus
