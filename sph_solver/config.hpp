@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct FluidMaterial {
   double grain_diameter = 0.0;
 
   bool is_grain() const { return grain_diameter > 0.0; }
+  /// One grain's volume pi d^3 / 6 [m^3] and mass [kg] (0 unless is_grain()).
+  double grain_volume() const { return std::numbers::pi * grain_diameter * grain_diameter * grain_diameter / 6.0; }
+  double grain_mass() const { return reference_density() * grain_volume(); }
   double reference_density() const { return eos_kind == Eos::MieGruneisen ? eos.rho0 : linear.rho_mix(); }
   double reference_sound_speed() const { return eos_kind == Eos::MieGruneisen ? eos.c0 : linear.c0; }
 };

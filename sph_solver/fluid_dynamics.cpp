@@ -248,6 +248,7 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
   const double* c0 = c0_.data();
   constexpr double support = KernelT::support_factor;
   const double h_fluid_max = largest_smoothing_length(particles.h.data(), count);
+  h_max_ = h_fluid_max;
   const double max_reach = support * h_fluid_max;
 
   const bool with_walls = walls != nullptr && wall_grid != nullptr && walls->size() > 0;

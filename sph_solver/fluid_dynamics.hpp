@@ -189,6 +189,7 @@ class FluidDynamics {
   };
   mutable FluidSlots fluid_slots_;  // also filled by the const compute_wall_pressure
   WallSlots wall_slots_;
+  double h_max_ = 0.0;  // the largest h of the last compute_rates, for the passes that follow it
   int grain_material_ = -1;  // none
   double grain_diameter_ = 0.0;
   // Per grain of the last compute_grain_forces: its slot, the force on it,

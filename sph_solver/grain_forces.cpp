@@ -77,11 +77,9 @@ void FluidDynamics::compute_grain_forces_with(Particles& q, const NeighbourGrid&
   for (std::vector<double>* field : {&g.fx, &g.fy, &g.fz, &g.ux, &g.uy, &g.uz, &g.shepard}) field->resize(count);
   if (count == 0) return;
   constexpr double support = KernelT::support_factor;
-  double h_max = 0.0;
-  for (double h : s.h) h_max = std::max(h_max, h);
-  const double max_reach = support * h_max;
+  const double max_reach = support * h_max_;  // compute_rates' (same particles)
   const double d = grain_diameter_;
-  const double grain_volume = std::numbers::pi * d * d * d / 6.0;
+  const double grain_volume = std::numbers::pi * d * d * d / 6.0;  // FluidMaterial::grain_volume()
   // The water neighbours j (slots) of grain slot a, with W and grad W / r_gj.
   auto for_each_water = [&](std::uint32_t a, NearList& list, auto&& visit) {
     const double hg = s.h[a];

@@ -38,6 +38,26 @@ double contact_radius(const FluidMaterial& m, double spacing) {
   return m.particle_diameter > 0.0 ? 0.5 * m.particle_diameter : 0.5 * spacing;
 }
 
+Eigen::Vector3d random_point_in_disc(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& u,
+                                     const Eigen::Vector3d& w, std::mt19937_64& engine) {
+  const double r = radius * std::sqrt(uniform_unit(engine));
+  const double angle = 2.0 * std::numbers::pi * uniform_unit(engine);
+  return centre + r * std::cos(angle) * u + r * std::sin(angle) * w;
+}
+
+void set_grain(Particles& q, std::size_t k, std::int64_t id, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
+               const FluidMaterial& grain, double h) {
+  q.id[k] = id;
+  q.material[k] = kAbrasive;
+  q.x[k] = x.x(); q.y[k] = x.y(); q.z[k] = x.z();
+  q.vx[k] = v.x(); q.vy[k] = v.y(); q.vz[k] = v.z();
+  q.rho[k] = grain.reference_density();
+  q.e[k] = 0.0;
+  q.mass[k] = grain.grain_mass();
+  q.h[k] = q.h0[k] = h;
+  q.radius[k] = 0.5 * grain.grain_diameter;
+}
+
 namespace {
 
 // The grains of one column (append_jet_column).
@@ -45,28 +65,18 @@ void append_column_grains(const JetColumn& jet, const Config& config, std::uint6
                           const Eigen::Vector3d& u, const Eigen::Vector3d& w, const Eigen::Vector3d& velocity,
                           Particles& particles) {
   const FluidMaterial& grain = config.materials[kAbrasive];
-  const double d = grain.grain_diameter;
   const double radius = 0.5 * jet.diameter;
-  const double grain_volume = std::numbers::pi * d * d * d / 6.0;
   const double column_volume = std::numbers::pi * radius * radius * jet.length;
-  const auto count = static_cast<std::size_t>(std::llround(jet.abrasive_volume_fraction * column_volume / grain_volume));
+  const auto count =
+      static_cast<std::size_t>(std::llround(jet.abrasive_volume_fraction * column_volume / grain.grain_volume()));
   std::mt19937_64 engine(seed);
   const std::size_t first = particles.size();
   particles.resize(first + count);
   for (std::size_t k = first; k < first + count; ++k) {
-    const double r = radius * std::sqrt(uniform_unit(engine));
-    const double angle = 2.0 * std::numbers::pi * uniform_unit(engine);
+    const Eigen::Vector3d in_disc = random_point_in_disc(jet.tip, radius, u, w, engine);
     const double behind = jet.length * uniform_unit(engine);
-    const Eigen::Vector3d position = jet.tip + r * std::cos(angle) * u + r * std::sin(angle) * w - behind * axis;
-    particles.id[k] = static_cast<std::int64_t>(k);
-    particles.material[k] = kAbrasive;
-    particles.x[k] = position.x(); particles.y[k] = position.y(); particles.z[k] = position.z();
-    particles.vx[k] = velocity.x(); particles.vy[k] = velocity.y(); particles.vz[k] = velocity.z();
-    particles.rho[k] = grain.reference_density();
-    particles.e[k] = 0.0;
-    particles.mass[k] = grain.reference_density() * grain_volume;
-    particles.h[k] = particles.h0[k] = config.numerics.h_over_spacing * jet.spacing;
-    particles.radius[k] = 0.5 * d;
+    set_grain(particles, k, static_cast<std::int64_t>(k), in_disc - behind * axis, velocity, grain,
+              config.numerics.h_over_spacing * jet.spacing);
   }
 }
 

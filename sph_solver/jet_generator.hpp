@@ -2,6 +2,7 @@
 // Initial particles: jet columns (water with randomly placed abrasive) and
 // fluid blocks.
 
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -19,6 +20,18 @@ void perpendicular_basis(const Eigen::Vector3d& axis, Eigen::Vector3d& u, Eigen:
 /// Offsets (a, b) of the square lattice of edge `spacing` inside a disc of
 /// `diameter` centred on a lattice point (radius <= D/2).
 std::vector<std::pair<double, double>> disc_lattice(double diameter, double spacing);
+
+/// centre + a point drawn uniformly in the disc of `radius` spanned by the
+/// unit vectors u, w: radius R sqrt(u1), angle 2 pi u2, two uniform_unit
+/// draws of `engine` (material_lottery.hpp), in that order.
+Eigen::Vector3d random_point_in_disc(const Eigen::Vector3d& centre, double radius, const Eigen::Vector3d& u,
+                                     const Eigen::Vector3d& w, std::mt19937_64& engine);
+
+/// Particle k becomes an abrasive grain (FluidMaterial::is_grain) at x moving
+/// at v: material kAbrasive, the grain's reference density and mass, contact
+/// radius d / 2, smoothing length h (the water's, so that h stays uniform).
+void set_grain(Particles& particles, std::size_t k, std::int64_t id, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
+               const FluidMaterial& grain, double h);
 
 /// Contact radius of a particle of material m made on a lattice of `spacing`:
 /// particle_diameter / 2 if the material sets one, else spacing / 2.

@@ -39,12 +39,9 @@ InletEmitter::InletEmitter(const JetInlet& inlet, const Config& config, std::uin
     radius_abrasive_ = contact_radius(abrasive, inlet.spacing);
   }
   if (config.has_grains() && inlet.abrasive_mass_flow > 0.0) {
-    const FluidMaterial& grain = config.materials[kAbrasive];
-    const double d = grain.grain_diameter;
-    rho_abrasive_ = grain.reference_density();
-    grain_mass_ = rho_abrasive_ * std::numbers::pi * d * d * d / 6.0;
-    grain_radius_ = 0.5 * d;
-    grains_per_layer_ = inlet.abrasive_mass_flow * period_ / grain_mass_;
+    grain_ = config.materials[kAbrasive];
+    rho_abrasive_ = grain_.reference_density();
+    grains_per_layer_ = inlet.abrasive_mass_flow * period_ / grain_.grain_mass();
   }
   const double q_total = inlet.water_mass_flow / rho_water_ +
                          (phi_ > 0.0 || grains_per_layer_ > 0.0 ? inlet.abrasive_mass_flow / rho_abrasive_ : 0.0);
@@ -93,18 +90,9 @@ void InletEmitter::emit_grains(const Eigen::Vector3d& centre, const Eigen::Vecto
   const std::size_t first = q.size();
   q.resize(first + (due - grains_));
   for (std::size_t k = first; grains_ < due; ++k, ++grains_) {
-    const double r = radius * std::sqrt(uniform_unit(grain_engine_));
-    const double angle = 2.0 * std::numbers::pi * uniform_unit(grain_engine_);
+    const Eigen::Vector3d in_disc = random_point_in_disc(centre, radius, u_, w_, grain_engine_);
     const double ahead = inlet_.spacing * uniform_unit(grain_engine_);
-    const Eigen::Vector3d x = centre + r * std::cos(angle) * u_ + r * std::sin(angle) * w_ + ahead * inlet_.direction;
-    q.id[k] = next_id++;
-    q.material[k] = kAbrasive;
-    q.x[k] = x.x(); q.y[k] = x.y(); q.z[k] = x.z();
-    q.vx[k] = velocity.x(); q.vy[k] = velocity.y(); q.vz[k] = velocity.z();
-    q.rho[k] = rho_abrasive_;
-    q.mass[k] = grain_mass_;
-    q.h[k] = q.h0[k] = h_;
-    q.radius[k] = grain_radius_;
+    set_grain(q, k, next_id++, in_disc + ahead * inlet_.direction, velocity, grain_, h_);
   }
 }
 

@@ -68,7 +68,8 @@ class InletEmitter {
   std::vector<std::uint8_t> layer_material_;
   long long layers_ = 0;
   // Abrasive grains instead of abrasive sites (0 grains per layer: none).
-  double grains_per_layer_ = 0, grain_mass_ = 0, grain_radius_ = 0;
+  double grains_per_layer_ = 0;
+  FluidMaterial grain_;
   std::mt19937_64 grain_engine_;
   std::uint64_t grains_ = 0;
   void emit_grains(const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity, Particles& q, std::int64_t& next_id);

@@ -46,9 +46,7 @@ void FluidDynamics::compute_surface_mirror_with(const Particles& particles, cons
   const double* sy = grid.sorted_y();
   const double* sz = grid.sorted_z();
   constexpr double support = KernelT::support_factor;
-  double h_max = 0.0;
-  for (double h : s.h) h_max = std::max(h_max, h);
-  const double max_reach = support * h_max;
+  const double max_reach = support * h_max_;  // compute_rates' (same particles)
   const double alpha = numerics_.alpha, beta = numerics_.beta, eta2 = numerics_.eta2;
   const bool riemann = numerics_.scheme == Numerics::Scheme::Riemann;
   const std::int32_t* plane_of = particles.surface_plane.data();

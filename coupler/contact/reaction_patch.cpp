@@ -25,7 +25,6 @@ void ReactionPatch::prepare(const SurfaceInterface& surface) {
   const std::size_t n = surface.node_count();
   area_.assign(n, 0.0);
   normal_.assign(n, Eigen::Vector3d::Zero());
-  face_extent_.resize(surface.face_count());
   stamp_.assign(n, 0);
   spread_count_ = 0;
   for (std::size_t f = 0; f < surface.face_count(); ++f) {
@@ -36,7 +35,6 @@ void ReactionPatch::prepare(const SurfaceInterface& surface) {
       area_[surface.faces[f][a]] += 0.25 * area.norm();
       normal_[surface.faces[f][a]] += 0.25 * area;
     }
-    face_extent_[f] = bilinear_quad_extent(c);
   }
   for (Eigen::Vector3d& v : normal_)
     if (v.squaredNorm() > 0.0) v.normalize();
@@ -46,7 +44,7 @@ bool ReactionPatch::spread(const FaceHash& hash, const SurfaceInterface& surface
                            const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double radius,
                            const Eigen::Vector3d& force, std::vector<double>& node_fx, std::vector<double>& node_fy,
                            std::vector<double>& node_fz) {
-  if (!(kFaceToRadius * face_extent_[face] < radius)) return false;
+  if (!(kFaceToRadius * hash.face_extent(face) < radius)) return false;  // the hash's extent: the largest edge of the face's box
   // Every face with a node within r of the point is a candidate of its cell:
   // the hash inflates each face's box by at least 2 r_max (face_hash.hpp).
   nodes_.clear();

@@ -46,7 +46,6 @@ class ReactionPatch {
  private:
   std::vector<double> area_;                        // per node
   std::vector<Eigen::Vector3d> normal_;             // per node, unit (area-weighted)
-  std::vector<double> face_extent_;                 // per face
   std::vector<int> nodes_;                          // of the patch being spread
   std::vector<double> weights_;
   std::vector<unsigned> stamp_;                     // per node: the spread that last took it

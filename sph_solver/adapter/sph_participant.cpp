@@ -62,8 +62,8 @@ void SphParticipant::configure(const wire::Welcome& w) {
     const JetInlet& in = config.inlets[j];
     char abrasive[96];
     if (config.has_grains())
-      std::snprintf(abrasive, sizeof abrasive, "%.4g abrasive grains per layer", in.abrasive_mass_flow * e.layer_period() /
-                    (config.materials[kAbrasive].reference_density() * M_PI / 6 * std::pow(config.materials[kAbrasive].grain_diameter, 3)));
+      std::snprintf(abrasive, sizeof abrasive, "%.4g abrasive grains per layer",
+                    in.abrasive_mass_flow * e.layer_period() / config.materials[kAbrasive].grain_mass());
     else
       std::snprintf(abrasive, sizeof abrasive, "abrasive count fraction %.4g", e.abrasive_count_fraction());
     std::fprintf(stderr, "%s: inlet %zu: emits water %.6g kg/s, abrasive %.6g kg/s: %zu sites per layer every %.4g s, "
