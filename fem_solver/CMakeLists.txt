@@ -9,6 +9,7 @@ add_library(fem_physics STATIC
   hourglass.cpp
   elastic_material.cpp
   element_loop.cpp
+  selective_reduced_hex.cpp
   plastic_kinematic.cpp
   johnson_cook.cpp
   boundary.cpp

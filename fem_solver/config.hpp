@@ -152,6 +152,12 @@ struct Config {
   Eigen::Vector3d initial_velocity = Eigen::Vector3d::Zero();
   std::vector<VelocityRegion> initial_velocity_regions;  // applied in order after initial_velocity
   double hourglass_coefficient = 0.1;  // Q_hg of LS-DYNA hourglass type 1
+  // The fully integrated brick (selective_reduced_hex.hpp) instead of the
+  // one-point brick with hourglass control: off; on, for the elements whose
+  // initial centre lies in one of full_integration_regions, or for every
+  // element when there is none.
+  bool full_integration = false;
+  std::vector<Box> full_integration_regions;
   double time_step_scale = 0.9;        // fraction of the element critical step
   // Where the output measures the depth of penetration (penetration.hpp);
   // none: no depth output. The solver itself does not use it.

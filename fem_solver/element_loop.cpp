@@ -155,7 +155,7 @@ void element_batch(const ElementLoopInput& in, ElementState& st, double* force_o
   for (int l = 0; l < W; ++l) {
     const int e = first + l;
     elem[l] = std::min(e, in.count - 1);  // a short last batch repeats its last element, unused
-    live[l] = e < in.count && st.eroded[e] == 0;
+    live[l] = e < in.count && st.eroded[e] == 0 && (in.skip == nullptr || in.skip[e] == 0);
     live_count += live[l];
   }
   if (live_count == 0) return;  // eroded elements: their force slots stay zero

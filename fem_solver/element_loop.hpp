@@ -32,6 +32,9 @@ struct ElementLoopInput {
   PlasticKinematic plastic;       // plastic.enabled == false: elastic
   double hardening_modulus = 0;  // E_p (plastic_hardening_modulus)
   JohnsonCook johnson_cook;      // instead of plastic when enabled (not both)
+  // Elements with skip[e] != 0 are left alone (the fully integrated ones,
+  // selective_reduced_hex.hpp); nullptr: none.
+  const unsigned char* skip = nullptr;
 };
 
 struct ElementLoopTotals {

@@ -131,6 +131,7 @@ Solver::Solver(const Config& config, const Mesh& mesh) : config_(config) {
     state_.volume[e] = state_.volume0[e] = volume;
     for (int a = 0; a < 8; ++a) corner_mass[8 * e + a] = config.material.density * volume / 8.0;
   }
+  select_full_integration(config);
   for (int n = 0; n < num_nodes; ++n) {
     double mass = 0;
     for (int k = node_slot_offset_[n]; k < node_slot_offset_[n + 1]; ++k)
@@ -226,6 +227,31 @@ void Solver::update_stable_dt() {
   if (std::isfinite(smallest)) stable_dt_ = smallest;  // else every element eroded: keep the last
 }
 
+void Solver::select_full_integration(const Config& config) {
+  if (!config.full_integration) return;
+  const int count = num_elements();
+  one_point_skip_.assign(static_cast<std::size_t>(count), 0);
+  for (int e = 0; e < count; ++e) {
+    HexVectors corners;
+    gather_corners(elements_[e], nodes_.x.data(), nodes_.y.data(), nodes_.z.data(), corners);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int a = 0; a < 8; ++a) centre += Eigen::Vector3d(corners.x[a], corners.y[a], corners.z[a]) / 8.0;
+    const auto& regions = config.full_integration_regions;
+    const bool inside = regions.empty() || std::any_of(regions.begin(), regions.end(),
+                                                       [&](const Box& b) { return b.contains(centre, 0.0); });
+    if (!inside) continue;
+    HexPointGradients g;
+    if (!hex_point_gradients(corners, g))
+      throw std::invalid_argument("mesh.elements[" + std::to_string(e) +
+                                  "] has a non-positive Jacobian at a Gauss point: too distorted for "
+                                  "full_integration; mend the mesh or leave this element out of its regions");
+    full_elements_.push_back(e);
+    one_point_skip_[e] = 1;
+  }
+  points_.resize(static_cast<int>(full_elements_.size()),
+                 config.material.johnson_cook.enabled ? config.material.johnson_cook.room_temperature : 0.0);
+}
+
 int Solver::compute_element_forces(double dt) {
   // The element loop (element_loop.hpp), kLanes elements per SIMD batch.
   ElementLoopInput in;
@@ -244,7 +270,18 @@ int Solver::compute_element_forces(double dt) {
   in.hardening_modulus =
       in.plastic.enabled ? plastic_hardening_modulus(in.plastic, config_.material.young) : 0.0;
   in.johnson_cook = config_.material.johnson_cook;
-  const ElementLoopTotals totals = element_loop(in, state_, element_force_.data());
+  in.skip = full_elements_.empty() ? nullptr : one_point_skip_.data();
+  ElementLoopTotals totals = element_loop(in, state_, element_force_.data());
+  if (!full_elements_.empty()) {
+    const ElementLoopTotals full = selective_reduced_loop(in, full_elements_.data(), static_cast<int>(full_elements_.size()),
+                                                          state_, points_, element_force_.data());
+    totals.internal_work += full.internal_work;
+    totals.plastic_work += full.plastic_work;
+    totals.smallest_step = std::min(totals.smallest_step, full.smallest_step);
+    totals.inverted += full.inverted;
+    totals.first_inverted = std::min(totals.first_inverted, full.first_inverted);
+    totals.failed += full.failed;
+  }
   internal_energy_ += totals.internal_work;
   hourglass_energy_ += totals.hourglass_work;
   plastic_work_ += totals.plastic_work;

@@ -1,6 +1,7 @@
 #pragma once
 // Explicit-dynamics solver: one-point hexahedra with Flanagan-Belytschko
-// hourglass control, Jaumann hypoelasticity, lumped mass, central differences
+// hourglass control (or, where config.full_integration selects them, fully
+// integrated ones, selective_reduced_hex.hpp), Jaumann hypoelasticity, lumped mass, central differences
 // in velocity-Verlet (kick-drift-kick) form, fixed dofs and rigid walls.
 // Choice: the strain rate D and spin W of a step come from v^{n+1/2} on the
 // mid-step configuration x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2} (second order);
@@ -22,6 +23,7 @@
 #include "fem_solver/energy_balance.hpp"
 #include "fem_solver/mesh.hpp"
 #include "fem_solver/nodes.hpp"
+#include "fem_solver/selective_reduced_hex.hpp"
 
 namespace awj::fem {
 
@@ -70,6 +72,10 @@ class Solver {
   // erosion flag and each element's energies.
   const ElementState& element_state() const { return state_; }
 
+  // The elements integrated at 2 x 2 x 2 points (config.full_integration,
+  // selective_reduced_hex.hpp), ascending; the others are one-point bricks.
+  const std::vector<int>& fully_integrated_elements() const { return full_elements_; }
+
   // Of the live (not detached) nodes.
   Eigen::Vector3d momentum() const;
   double kinetic_energy() const;
@@ -113,6 +119,8 @@ class Solver {
   // Writes element_force_, state_, stable_dt_; returns the number of
   // elements that met a failure criterion in this step (flag 2 in state_.eroded).
   int compute_element_forces(double dt);
+  // Fills full_elements_, one_point_skip_ and points_ from config.full_integration.
+  void select_full_integration(const Config& config);
   // Throws the inverted-element error for the lowest inverted element.
   [[noreturn]] void throw_inverted(const ElementLoopTotals& totals) const;
   // First half kick, prescribed-velocity reset and drift; returns the
@@ -134,6 +142,9 @@ class Solver {
   Nodes nodes_;
   std::vector<std::array<int, 8>> elements_;
   ElementState state_;
+  std::vector<int> full_elements_;           // fully integrated elements
+  std::vector<unsigned char> one_point_skip_;  // 1 for those: the lane loop leaves them alone
+  GaussPointState points_;                    // their Gauss points' history
 
   // Race-free assembly: element e writes element_force_[(8 e + a) * 3 + i];
   // node n gathers the slots node_slot_[node_slot_offset_[n] .. [n+1]).

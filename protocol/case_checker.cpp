@@ -195,7 +195,10 @@ std::pair<int, std::string> Checker::locate(const Scope& top, const std::string&
 }
 
 Corners check_region(const Checker& k, const Scope& s, const char* name, const char* hint, bool flat_allowed) {
-  Scope box = k.child(s, name, true, hint);
+  return check_box_corners(k, k.child(s, name, true, hint), flat_allowed);
+}
+
+Corners check_box_corners(const Checker& k, const Scope& box, bool flat_allowed) {
   k.vec3(box, "lo", true, position_range());
   k.vec3(box, "hi", true, position_range());
   const cases::Box& r = *dynamic_cast<const cases::Box*>(box.msg);

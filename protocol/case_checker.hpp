@@ -102,6 +102,8 @@ struct Corners {
   double lo[3], hi[3];
 };
 Corners check_region(const Checker& k, const Scope& s, const char* name, const char* hint, bool flat_allowed);
+// The same for a Box scope itself (an element of a repeated Box field).
+Corners check_box_corners(const Checker& k, const Scope& box, bool flat_allowed);
 void check_box(const Checker& k, const Scope& s, const char* name);
 
 /// A direction field of s: given (every component, not all zero) or, absent,

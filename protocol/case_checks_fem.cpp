@@ -351,6 +351,10 @@ void check_fem(const Checker& k, const Scope& s) {
     check_velocity_region(k, k.element(s, "initial_velocity_region", i));
   // Flanagan-Belytschko viscous form: above 0.15 may destabilise (LS-DYNA manual, *HOURGLASS).
   k.number(s, "hourglass_coefficient", between(0, 0.15), 0.1);
+  if (k.has(s, "full_integration")) {
+    const Scope full = k.child(s, "full_integration", false);
+    for (int i = 0; i < k.count(full, "region"); ++i) check_box_corners(k, k.element(full, "region", i), false);
+  }
   k.number(s, "time_step_scale", step_fraction(), 0.9);
   check_penetration(k, s);
 }

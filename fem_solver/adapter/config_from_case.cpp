@@ -116,6 +116,13 @@ Config config_from_case(const cases::FemCase& c) {
     k.initial_velocity_regions.push_back(region);
   }
   k.hourglass_coefficient = c.hourglass_coefficient();
+  k.full_integration = c.has_full_integration();
+  for (const auto& r : c.full_integration().region()) {
+    Box box;
+    box.lo = vec(r.lo());
+    box.hi = vec(r.hi());
+    k.full_integration_regions.push_back(box);
+  }
   k.time_step_scale = c.time_step_scale();
   if (c.has_penetration()) {
     // The case reader has made direction unit and profile_direction unit and
