@@ -27,7 +27,7 @@ target_include_directories(fem_physics PUBLIC ${PROJECT_SOURCE_DIR})
 # materials bit for bit (tests/fem/plastic_kinematic_test.cpp's golden
 # stresses); -fno-math-errno only lets sqrt run in the SIMD lanes.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(element_loop.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+  set_source_files_properties(element_loop.cpp selective_reduced_hex.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 endif()
 target_link_libraries(fem_physics PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 set_target_properties(fem_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -24,6 +24,15 @@ inline constexpr int kLanes = 8;
 #define AWJ_LANE_INLINE inline
 #endif
 
+// A batch kernel is compiled for AVX-512 and AVX2 besides the baseline and
+// picked when the program starts (GCC function multiversioning), so that one
+// binary runs everywhere and uses the widest lanes the machine has.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define AWJ_LANE_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define AWJ_LANE_CLONES
+#endif
+
 // Corner vectors of kLanes elements: x[a][lane].
 struct LaneVectors {
   double x[8][kLanes], y[8][kLanes], z[8][kLanes];

@@ -4,11 +4,10 @@
 #include <cmath>
 #include <limits>
 
-#include "fem_solver/elastic_material.hpp"
 #include "fem_solver/erosion.hpp"
 #include "fem_solver/johnson_cook.hpp"
 #include "fem_solver/parallel.hpp"
-#include "fem_solver/plastic_kinematic.hpp"
+#include "fem_solver/stress_update_lanes.hpp"
 
 namespace awj::fem {
 namespace {
@@ -33,175 +32,294 @@ struct NaturalGradients {
 };
 const NaturalGradients kNatural;
 
-// L_ij = sum_a v_a,i b_a,j with b_a = grad N_a at one point.
-void velocity_gradient(const HexVectors& v, const double* bx, const double* by, const double* bz, double L[3][3]) {
-  for (int i = 0; i < 3; ++i) L[i][0] = L[i][1] = L[i][2] = 0.0;
-  for (int a = 0; a < 8; ++a) {
-    const double vel[3] = {v.x[a], v.y[a], v.z[a]}, b[3] = {bx[a], by[a], bz[a]};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) L[i][j] += vel[i] * b[j];
-  }
-}
+using lanes::LaneJohnsonCook;
+using lanes::LaneTensor;
+using lanes::Model;
+using lanes::W;
 
-// The stress update of one point with velocity gradient L (jaumann_update,
-// then the MAT_003 or the Johnson-Cook return, as element_loop.cpp);
-// returns the stress power per unit volume at the mid-step stress, the plastic
-// power per unit volume in plastic_power.
-double point_update(const ElementLoopInput& in, const double L[3][3], double failure_scale, GaussPointState& gp,
-                    std::size_t k, double& plastic_power) {
-  Stress s{gp.sxx[k], gp.syy[k], gp.szz[k], gp.sxy[k], gp.syz[k], gp.szx[k]};
-  const Stress old = s;
-  jaumann_update(in.lame, L, in.dt, s);
-  plastic_power = 0;
-  if (in.plastic.enabled) {
-    PlasticHistory h;
-    h.alpha[0] = gp.bxx[k], h.alpha[1] = gp.byy[k], h.alpha[2] = gp.bzz[k];
-    h.alpha[3] = gp.bxy[k], h.alpha[4] = gp.byz[k], h.alpha[5] = gp.bzx[k];
-    h.plastic_strain = gp.plastic_strain[k];
-    plastic_power = plastic_kinematic_return(in.plastic, in.lame.mu, in.hardening_modulus, L, in.dt, s, h);
-    gp.bxx[k] = h.alpha[0], gp.byy[k] = h.alpha[1], gp.bzz[k] = h.alpha[2];
-    gp.bxy[k] = h.alpha[3], gp.byz[k] = h.alpha[4], gp.bzx[k] = h.alpha[5];
-    gp.plastic_strain[k] = h.plastic_strain;
-  } else if (in.johnson_cook.enabled) {
-    double s6[6] = {s.xx, s.yy, s.zz, s.xy, s.yz, s.zx};
-    JohnsonCookHistory h{gp.plastic_strain[k], gp.temperature[k], gp.damage[k]};
-    plastic_power = johnson_cook_return(in.johnson_cook, in.lame.mu, in.density, in.dt, failure_scale, s6, h);
-    s = {s6[0], s6[1], s6[2], s6[3], s6[4], s6[5]};
-    gp.plastic_strain[k] = h.plastic_strain;
-    gp.temperature[k] = h.temperature;
-    gp.damage[k] = h.damage;
-  }
-  gp.sxx[k] = s.xx, gp.syy[k] = s.yy, gp.szz[k] = s.zz, gp.sxy[k] = s.xy, gp.syz[k] = s.yz, gp.szx[k] = s.zx;
-  const double dxy = 0.5 * (L[0][1] + L[1][0]), dyz = 0.5 * (L[1][2] + L[2][1]), dzx = 0.5 * (L[2][0] + L[0][2]);
-  return 0.5 * ((old.xx + s.xx) * L[0][0] + (old.yy + s.yy) * L[1][1] + (old.zz + s.zz) * L[2][2]) +
-         ((old.xy + s.xy) * dxy + (old.yz + s.yz) * dyz + (old.zx + s.zx) * dzx);
-}
+// hex_point_gradients for W elements, one per lane: grad N_a at point q in
+// nx[q][a][lane], det J in det[q][lane] (not checked here).
+struct LanePointGradients {
+  double nx[kGaussPoints][8][W], ny[kGaussPoints][8][W], nz[kGaussPoints][8][W];
+  double det[kGaussPoints][W];
+};
 
-void mark_inverted(int e, double* force, ElementLoopTotals& t) {
-  ++t.inverted;
-  t.first_inverted = std::min(t.first_inverted, e);
-  std::fill_n(force + 24 * static_cast<std::size_t>(e), 24, 0.0);
-}
-
-void selective_reduced_element(const ElementLoopInput& in, int e, std::size_t base, ElementState& st,
-                               GaussPointState& gp, double* force, ElementLoopTotals& t) {
-  const double dt = in.dt;
-  HexVectors p, v, mid;
-  const std::array<int, 8>& element = in.elements[e];
-  for (int a = 0; a < 8; ++a) {
-    const int n = element[a];
-    p.x[a] = in.x[n], p.y[a] = in.y[n], p.z[a] = in.z[n];
-    v.x[a] = in.vx[n], v.y[a] = in.vy[n], v.z[a] = in.vz[n];
-    mid.x[a] = p.x[a] - 0.5 * dt * v.x[a];
-    mid.y[a] = p.y[a] - 0.5 * dt * v.y[a];
-    mid.z[a] = p.z[a] - 0.5 * dt * v.z[a];
-  }
-  HexGradient mean_mid, mean;
-  const double volume_mid = hex_volume_gradient(mid, mean_mid);
-  const double volume = hex_volume_gradient(p, mean);
-  HexPointGradients g_mid, g;
-  if (!(volume_mid > 0 && volume > 0) || !hex_point_gradients(mid, g_mid) || !hex_point_gradients(p, g)) {
-    mark_inverted(e, force, t);
-    return;
-  }
-  // The mean dilatation rate tr L_mean = dV/dt / V at x^{n+1/2}.
-  double mean_trace = 0;
-  for (int a = 0; a < 8; ++a)
-    mean_trace += v.x[a] * mean_mid.bx[a] + v.y[a] * mean_mid.by[a] + v.z[a] * mean_mid.bz[a];
-  mean_trace /= volume_mid;
-
-  const double failure_scale = in.johnson_cook.enabled ? failure_strain_scale(in.johnson_cook, st.volume0[e]) : 1.0;
-  double work = 0, plastic_work = 0;
+AWJ_LANE_INLINE void hex_point_gradients_lanes(const LaneVectors& p, LanePointGradients& g) {
   for (int q = 0; q < kGaussPoints; ++q) {
-    double L[3][3];
-    velocity_gradient(v, g_mid.nx[q], g_mid.ny[q], g_mid.nz[q], L);
-    const double shift = (mean_trace - (L[0][0] + L[1][1] + L[2][2])) / 3.0;
-    for (int i = 0; i < 3; ++i) L[i][i] += shift;
-    double plastic_power = 0;
-    work += dt * g_mid.det[q] * point_update(in, L, failure_scale, gp, base + q, plastic_power);
-    plastic_work += g_mid.det[q] * plastic_power;
-  }
-  t.internal_work += work;
-  t.plastic_work += plastic_work;
-  st.internal_energy[e] += work;
-  st.volume[e] = volume;
-
-  // The element's means, weighted by the points' volumes at x^{n+1}.
-  double s_mean[6] = {}, strain = 0, temperature = 0, damage = 0;
-  const double* const point_stress[6] = {gp.sxx.data(), gp.syy.data(), gp.szz.data(),
-                                         gp.sxy.data(), gp.syz.data(), gp.szx.data()};
-  for (int q = 0; q < kGaussPoints; ++q) {
-    const double w = g.det[q] / volume;
-    for (int c = 0; c < 6; ++c) s_mean[c] += w * point_stress[c][base + q];
-    strain += w * gp.plastic_strain[base + q];
-    temperature += w * gp.temperature[base + q];
-    damage += w * gp.damage[base + q];
-  }
-  double* const stress_of[6] = {st.sxx.data(), st.syy.data(), st.szz.data(),
-                                st.sxy.data(), st.syz.data(), st.szx.data()};
-  const bool plastic = in.plastic.enabled, johnson_cook = in.johnson_cook.enabled;
-  if (plastic || johnson_cook) st.plastic_strain[e] = strain;
-  if (johnson_cook) st.temperature[e] = temperature, st.damage[e] = damage;
-  if (plastic) {
-    // The back stress for output: the points' volume-weighted mean.
-    double* const back_of[6] = {st.bxx.data(), st.byy.data(), st.bzz.data(), st.bxy.data(), st.byz.data(), st.bzx.data()};
-    const double* const point_back[6] = {gp.bxx.data(), gp.byy.data(), gp.bzz.data(),
-                                         gp.bxy.data(), gp.byz.data(), gp.bzx.data()};
-    for (int c = 0; c < 6; ++c) {
-      double sum = 0;
-      for (int q = 0; q < kGaussPoints; ++q) sum += g.det[q] / volume * point_back[c][base + q];
-      back_of[c][e] = sum;
+    double J[3][3][W] = {};
+    for (int a = 0; a < 8; ++a) {
+      const double* d = kNatural.d[q][a];
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        J[0][0][l] += p.x[a][l] * d[0], J[0][1][l] += p.x[a][l] * d[1], J[0][2][l] += p.x[a][l] * d[2];
+        J[1][0][l] += p.y[a][l] * d[0], J[1][1][l] += p.y[a][l] * d[1], J[1][2][l] += p.y[a][l] * d[2];
+        J[2][0][l] += p.z[a][l] * d[0], J[2][1][l] += p.z[a][l] * d[1], J[2][2][l] += p.z[a][l] * d[2];
+      }
+    }
+    double inv[3][3][W];
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      const double c00 = J[1][1][l] * J[2][2][l] - J[1][2][l] * J[2][1][l];
+      const double c01 = J[1][2][l] * J[2][0][l] - J[1][0][l] * J[2][2][l];
+      const double c02 = J[1][0][l] * J[2][1][l] - J[1][1][l] * J[2][0][l];
+      const double det = J[0][0][l] * c00 + J[0][1][l] * c01 + J[0][2][l] * c02;
+      const double r = 1.0 / det;
+      g.det[q][l] = det;
+      // inv = adj(J) / det (as hex_point_gradients).
+      inv[0][0][l] = c00 * r;
+      inv[0][1][l] = (J[0][2][l] * J[2][1][l] - J[0][1][l] * J[2][2][l]) * r;
+      inv[0][2][l] = (J[0][1][l] * J[1][2][l] - J[0][2][l] * J[1][1][l]) * r;
+      inv[1][0][l] = c01 * r;
+      inv[1][1][l] = (J[0][0][l] * J[2][2][l] - J[0][2][l] * J[2][0][l]) * r;
+      inv[1][2][l] = (J[0][2][l] * J[1][0][l] - J[0][0][l] * J[1][2][l]) * r;
+      inv[2][0][l] = c02 * r;
+      inv[2][1][l] = (J[0][1][l] * J[2][0][l] - J[0][0][l] * J[2][1][l]) * r;
+      inv[2][2][l] = (J[0][0][l] * J[1][1][l] - J[0][1][l] * J[1][0][l]) * r;
+    }
+    for (int a = 0; a < 8; ++a) {
+      const double* d = kNatural.d[q][a];
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        g.nx[q][a][l] = inv[0][0][l] * d[0] + inv[1][0][l] * d[1] + inv[2][0][l] * d[2];
+        g.ny[q][a][l] = inv[0][1][l] * d[0] + inv[1][1][l] * d[1] + inv[2][1][l] * d[2];
+        g.nz[q][a][l] = inv[0][2][l] * d[0] + inv[1][2][l] * d[1] + inv[2][2][l] * d[2];
+      }
     }
   }
+}
 
-  // Erosion (as element_loop.cpp, on the element's means).
-  bool fails = (plastic && in.plastic.failure_strain > 0 && strain >= in.plastic.failure_strain) ||
-               (johnson_cook && damage >= 1.0);
-  if (!fails && plastic && in.plastic.failure_principal_strain > 0) {
-    HexVectors initial;
+// The Gauss points' history of the lanes at one point: in from / out to
+// points (index base[l] + q), with the model's stress update between.
+template <Model M>
+AWJ_LANE_INLINE void point_update_lanes(const ElementLoopInput& in, const double L[3][3][W], const double det[W],
+                                        const std::size_t base[W], const bool live[W], int q,
+                                        const double failure_scale[W], GaussPointState& gp, LaneTensor& s,
+                                        double work[W], double plastic_work[W]) {
+  double* const stress[6] = {gp.sxx.data(), gp.syy.data(), gp.szz.data(), gp.sxy.data(), gp.syz.data(), gp.szx.data()};
+  double* const back[6] = {gp.bxx.data(), gp.byy.data(), gp.bzz.data(), gp.bxy.data(), gp.byz.data(), gp.bzx.data()};
+  LaneTensor alpha;
+  LaneJohnsonCook jc;
+  double strain[W], point_work[W], point_plastic[W], rate_scale[W];
+  for (int l = 0; l < W; ++l) {
+    const std::size_t k = base[l] + q;
+    for (int c = 0; c < 6; ++c) s.c[c][l] = stress[c][k];
+    strain[l] = gp.plastic_strain[k];
+    if constexpr (M == Model::Kinematic)
+      for (int c = 0; c < 6; ++c) alpha.c[c][l] = back[c][k];
+    if constexpr (M == Model::JohnsonCook) {
+      jc.temperature[l] = gp.temperature[k];
+      jc.damage[l] = gp.damage[k];
+      jc.failure_scale[l] = failure_scale[l];
+    }
+  }
+  lanes::cowper_symonds_scale_lanes(in, L, rate_scale);
+  lanes::stress_update_lanes<M>(in, L, rate_scale, det, s, alpha, strain, jc, point_work, point_plastic);
+  for (int l = 0; l < W; ++l) {
+    if (!live[l]) continue;
+    const std::size_t k = base[l] + q;
+    for (int c = 0; c < 6; ++c) stress[c][k] = s.c[c][l];
+    work[l] += point_work[l];
+    if constexpr (M == Model::Elastic) continue;
+    plastic_work[l] += det[l] * point_plastic[l];
+    gp.plastic_strain[k] = strain[l];
+    if constexpr (M == Model::Kinematic)
+      for (int c = 0; c < 6; ++c) back[c][k] = alpha.c[c][l];
+    if constexpr (M == Model::JohnsonCook) {
+      gp.temperature[k] = jc.temperature[l];
+      gp.damage[k] = jc.damage[l];
+    }
+  }
+}
+
+// The selected elements first .. first + W - 1 (those below count).
+AWJ_LANE_CLONES
+void selective_reduced_batch(const ElementLoopInput& in, const int* selected, int count, int first, ElementState& st,
+                             GaussPointState& gp, double* force, ElementLoopTotals& t) {
+  int elem[W];
+  std::size_t base[W];
+  bool live[W];
+  int live_count = 0;
+  for (int l = 0; l < W; ++l) {
+    const int k = std::min(first + l, count - 1);  // a short last batch repeats its last element, unused
+    elem[l] = selected[k];
+    base[l] = static_cast<std::size_t>(k) * kGaussPoints;
+    live[l] = first + l < count && st.eroded[elem[l]] == 0;
+    live_count += live[l];
+  }
+  if (live_count == 0) return;
+
+  const double dt = in.dt;
+  LaneVectors p, v, mid;
+  for (int l = 0; l < W; ++l) {
+    const std::array<int, 8>& element = in.elements[elem[l]];
     for (int a = 0; a < 8; ++a) {
       const int n = element[a];
-      initial.x[a] = in.x0[n], initial.y[a] = in.y0[n], initial.z[a] = in.z0[n];
+      p.x[a][l] = in.x[n], p.y[a][l] = in.y[n], p.z[a][l] = in.z[n];
+      v.x[a][l] = in.vx[n], v.y[a][l] = in.vy[n], v.z[a][l] = in.vz[n];
     }
-    fails = max_principal_log_strain(initial, p) >= in.plastic.failure_principal_strain;
   }
-  if (fails) {
-    st.eroded[e] = 2;  // new this step; Solver::process_erosion() makes it 1
-    ++t.failed;
-    for (int c = 0; c < 6; ++c) stress_of[c][e] = 0.0;
-    std::fill_n(force + 24 * static_cast<std::size_t>(e), 24, 0.0);
-    return;
+  for (int a = 0; a < 8; ++a)
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      mid.x[a][l] = p.x[a][l] - 0.5 * dt * v.x[a][l];
+      mid.y[a][l] = p.y[a][l] - 0.5 * dt * v.y[a][l];
+      mid.z[a][l] = p.z[a][l] - 0.5 * dt * v.z[a][l];
+    }
+  LaneVectors mean_mid, mean;
+  double volume_mid[W], volume[W];
+  hex_volume_gradient_lanes(mid, mean_mid, volume_mid);
+  hex_volume_gradient_lanes(p, mean, volume);
+  LanePointGradients gm, g;
+  hex_point_gradients_lanes(mid, gm);
+  hex_point_gradients_lanes(p, g);
+  for (int l = 0; l < W; ++l) {
+    if (!live[l]) continue;
+    bool positive = volume_mid[l] > 0 && volume[l] > 0;
+    for (int q = 0; q < kGaussPoints; ++q) positive = positive && gm.det[q][l] > 0 && g.det[q][l] > 0;
+    if (positive) continue;
+    ++t.inverted;
+    t.first_inverted = std::min(t.first_inverted, elem[l]);
+    live[l] = false;
+    std::fill_n(force + 24 * static_cast<std::size_t>(elem[l]), 24, 0.0);
   }
-  for (int c = 0; c < 6; ++c) stress_of[c][e] = s_mean[c];
 
-  // f_a = - sum_g detJ_g s_g grad N_a(g) - (sum_g detJ_g sigma_m,g / V) dV/dx_a.
-  double f[8][3] = {};
-  double pressure_volume = 0;  // sum_g detJ_g sigma_m,g
+  // The mean dilatation rate tr L_mean = dV/dt / V at x^{n+1/2}.
+  double mean_trace[W] = {};
+  for (int a = 0; a < 8; ++a)
+#pragma omp simd
+    for (int l = 0; l < W; ++l)
+      mean_trace[l] += v.x[a][l] * mean_mid.x[a][l] + v.y[a][l] * mean_mid.y[a][l] + v.z[a][l] * mean_mid.z[a][l];
+#pragma omp simd
+  for (int l = 0; l < W; ++l) mean_trace[l] /= volume_mid[l];
+
+  const bool plastic = in.plastic.enabled, johnson_cook = in.johnson_cook.enabled;
+  double failure_scale[W];
+  for (int l = 0; l < W; ++l)
+    failure_scale[l] = johnson_cook ? failure_strain_scale(in.johnson_cook, st.volume0[elem[l]]) : 1.0;
+  double work[W] = {}, plastic_work[W] = {};
+  LaneTensor point_stress[kGaussPoints];
   for (int q = 0; q < kGaussPoints; ++q) {
-    const std::size_t k = base + q;
-    const double m = (gp.sxx[k] + gp.syy[k] + gp.szz[k]) / 3.0;
-    pressure_volume += g.det[q] * m;
-    const double sx = gp.sxx[k] - m, sy = gp.syy[k] - m, sz = gp.szz[k] - m;
-    const double sxy = gp.sxy[k], syz = gp.syz[k], szx = gp.szx[k];
-    const double w = g.det[q];
-    for (int a = 0; a < 8; ++a) {
-      const double bx = g.nx[q][a], by = g.ny[q][a], bz = g.nz[q][a];
-      f[a][0] -= w * (sx * bx + sxy * by + szx * bz);
-      f[a][1] -= w * (sxy * bx + sy * by + syz * bz);
-      f[a][2] -= w * (szx * bx + syz * by + sz * bz);
+    // L_q' = sum_a v_a (x) grad N_a(q) with the trace of the mean.
+    double L[3][3][W] = {};
+    for (int a = 0; a < 8; ++a)
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        const double bx = gm.nx[q][a][l], by = gm.ny[q][a][l], bz = gm.nz[q][a][l];
+        L[0][0][l] += v.x[a][l] * bx, L[0][1][l] += v.x[a][l] * by, L[0][2][l] += v.x[a][l] * bz;
+        L[1][0][l] += v.y[a][l] * bx, L[1][1][l] += v.y[a][l] * by, L[1][2][l] += v.y[a][l] * bz;
+        L[2][0][l] += v.z[a][l] * bx, L[2][1][l] += v.z[a][l] * by, L[2][2][l] += v.z[a][l] * bz;
+      }
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      const double shift = (mean_trace[l] - (L[0][0][l] + L[1][1][l] + L[2][2][l])) / 3.0;
+      L[0][0][l] += shift, L[1][1][l] += shift, L[2][2][l] += shift;
     }
+    double work_dt[W];
+    for (int l = 0; l < W; ++l) work_dt[l] = 0;
+    if (plastic)
+      point_update_lanes<Model::Kinematic>(in, L, gm.det[q], base, live, q, failure_scale, gp, point_stress[q],
+                                           work_dt, plastic_work);
+    else if (johnson_cook)
+      point_update_lanes<Model::JohnsonCook>(in, L, gm.det[q], base, live, q, failure_scale, gp, point_stress[q],
+                                             work_dt, plastic_work);
+    else
+      point_update_lanes<Model::Elastic>(in, L, gm.det[q], base, live, q, failure_scale, gp, point_stress[q], work_dt,
+                                         plastic_work);
+    for (int l = 0; l < W; ++l) work[l] += work_dt[l];
   }
-  const double mean_stress = pressure_volume / volume;
-  double* out = force + 24 * static_cast<std::size_t>(e);
-  for (int a = 0; a < 8; ++a) {
-    out[3 * a] = f[a][0] - mean_stress * mean.bx[a];
-    out[3 * a + 1] = f[a][1] - mean_stress * mean.by[a];
-    out[3 * a + 2] = f[a][2] - mean_stress * mean.bz[a];
+
+  // The element's means weighted by the points' volumes at x^{n+1};
+  // erosion on them (as element_loop.cpp).
+  double* const stress_of[6] = {st.sxx.data(), st.syy.data(), st.szz.data(),
+                                st.sxy.data(), st.syz.data(), st.szx.data()};
+  double* const back_of[6] = {st.bxx.data(), st.byy.data(), st.bzz.data(), st.bxy.data(), st.byz.data(), st.bzx.data()};
+  const double* const point_back[6] = {gp.bxx.data(), gp.byy.data(), gp.bzz.data(),
+                                       gp.bxy.data(), gp.byz.data(), gp.bzx.data()};
+  for (int l = 0; l < W; ++l) {
+    if (!live[l]) continue;
+    const int e = elem[l];
+    t.internal_work += work[l];
+    t.plastic_work += plastic_work[l];
+    st.internal_energy[e] += work[l];
+    st.volume[e] = volume[l];
+    double s_mean[6] = {}, strain = 0, temperature = 0, damage = 0, b_mean[6] = {};
+    for (int q = 0; q < kGaussPoints; ++q) {
+      const double w = g.det[q][l] / volume[l];
+      const std::size_t k = base[l] + q;
+      for (int c = 0; c < 6; ++c) s_mean[c] += w * point_stress[q].c[c][l];
+      strain += w * gp.plastic_strain[k];
+      temperature += w * gp.temperature[k];
+      damage += w * gp.damage[k];
+      if (plastic)
+        for (int c = 0; c < 6; ++c) b_mean[c] += w * point_back[c][k];
+    }
+    if (plastic || johnson_cook) st.plastic_strain[e] = strain;
+    if (johnson_cook) st.temperature[e] = temperature, st.damage[e] = damage;
+    if (plastic)
+      for (int c = 0; c < 6; ++c) back_of[c][e] = b_mean[c];
+    bool fails = (plastic && in.plastic.failure_strain > 0 && strain >= in.plastic.failure_strain) ||
+                 (johnson_cook && damage >= 1.0);
+    if (!fails && plastic && in.plastic.failure_principal_strain > 0) {
+      HexVectors initial, current;
+      for (int a = 0; a < 8; ++a) {
+        const int n = in.elements[e][a];
+        initial.x[a] = in.x0[n], initial.y[a] = in.y0[n], initial.z[a] = in.z0[n];
+        current.x[a] = p.x[a][l], current.y[a] = p.y[a][l], current.z[a] = p.z[a][l];
+      }
+      fails = max_principal_log_strain(initial, current) >= in.plastic.failure_principal_strain;
+    }
+    if (fails) {
+      st.eroded[e] = 2;  // new this step; Solver::process_erosion() makes it 1
+      ++t.failed;
+      for (int c = 0; c < 6; ++c) stress_of[c][e] = 0.0;
+      std::fill_n(force + 24 * static_cast<std::size_t>(e), 24, 0.0);
+      live[l] = false;
+      continue;
+    }
+    for (int c = 0; c < 6; ++c) stress_of[c][e] = s_mean[c];
   }
-  // Critical step from L = V / A_max, as the one-point brick.
-  const double critical = in.time_step_scale / in.wave_speed * volume / hex_max_face_area(p);
-  st.critical_step[e] = critical;
-  t.smallest_step = std::min(t.smallest_step, critical);
+
+  // f_a = - sum_q detJ_q s_q grad N_a(q) - (sum_q detJ_q sigma_m,q / V) dV/dx_a.
+  LaneVectors f = {};
+  double mean_stress[W] = {};
+  for (int q = 0; q < kGaussPoints; ++q) {
+    const LaneTensor& s = point_stress[q];
+    double dev[6][W], w[W];
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      const double m = (s.c[0][l] + s.c[1][l] + s.c[2][l]) / 3.0;
+      w[l] = g.det[q][l];
+      mean_stress[l] += w[l] * m;
+      dev[0][l] = s.c[0][l] - m, dev[1][l] = s.c[1][l] - m, dev[2][l] = s.c[2][l] - m;
+      dev[3][l] = s.c[3][l], dev[4][l] = s.c[4][l], dev[5][l] = s.c[5][l];
+    }
+    for (int a = 0; a < 8; ++a)
+#pragma omp simd
+      for (int l = 0; l < W; ++l) {
+        const double bx = g.nx[q][a][l], by = g.ny[q][a][l], bz = g.nz[q][a][l];
+        f.x[a][l] -= w[l] * (dev[0][l] * bx + dev[3][l] * by + dev[5][l] * bz);
+        f.y[a][l] -= w[l] * (dev[3][l] * bx + dev[1][l] * by + dev[4][l] * bz);
+        f.z[a][l] -= w[l] * (dev[5][l] * bx + dev[4][l] * by + dev[2][l] * bz);
+      }
+  }
+  double area[W];
+  hex_max_face_area_lanes(p, area);
+  const double scale_over_c = in.time_step_scale / in.wave_speed;
+  for (int l = 0; l < W; ++l) {
+    if (!live[l]) continue;
+    const int e = elem[l];
+    const double m = mean_stress[l] / volume[l];
+    double* out = force + 24 * static_cast<std::size_t>(e);
+    for (int a = 0; a < 8; ++a) {
+      out[3 * a] = f.x[a][l] - m * mean.x[a][l];
+      out[3 * a + 1] = f.y[a][l] - m * mean.y[a][l];
+      out[3 * a + 2] = f.z[a][l] - m * mean.z[a][l];
+    }
+    // Critical step from L = V / A_max, as the one-point brick.
+    const double critical = scale_over_c * volume[l] / area[l];
+    st.critical_step[e] = critical;
+    t.smallest_step = std::min(t.smallest_step, critical);
+  }
 }
 
 }  // namespace
@@ -244,13 +362,12 @@ ElementLoopTotals selective_reduced_loop(const ElementLoopInput& in, const int* 
   double internal_work = 0, plastic_work = 0;
   double smallest = std::numeric_limits<double>::infinity();
   int inverted = 0, failed = 0, first_inverted = std::numeric_limits<int>::max();
+  const int batches = (count + W - 1) / W;
 #pragma omp parallel for reduction(+ : internal_work, plastic_work, inverted, failed) \
-    reduction(min : smallest, first_inverted) schedule(static) if (count >= kMinParallelLoop / 8)
-  for (int k = 0; k < count; ++k) {
-    const int e = selected[k];
-    if (state.eroded[e] != 0) continue;
+    reduction(min : smallest, first_inverted) schedule(static) if (count >= kMinParallelLoop / kGaussPoints)
+  for (int b = 0; b < batches; ++b) {
     ElementLoopTotals t;
-    selective_reduced_element(in, e, static_cast<std::size_t>(k) * kGaussPoints, state, points, force, t);
+    selective_reduced_batch(in, selected, count, b * W, state, points, force, t);
     internal_work += t.internal_work;
     plastic_work += t.plastic_work;
     smallest = std::min(smallest, t.smallest_step);

@@ -53,8 +53,10 @@ void FemParticipant::configure(const wire::Welcome& w) {
   peak_wall_force_.assign(config.walls.size(), 0.0);
   connectivity_.clear();
   for (const auto& e : solver_->elements()) connectivity_.insert(connectivity_.end(), e.begin(), e.end());
-  std::fprintf(stderr, "%s: %d nodes, %d hexahedra, %zu surface faces, initial stable step %.4g s\n", name().c_str(),
-               solver_->nodes().size(), solver_->num_elements(), solver_->surface_faces().size(), solver_->stable_dt());
+  std::fprintf(stderr, "%s: %d nodes, %d hexahedra (%zu fully integrated, the rest one-point with hourglass control), "
+               "%zu surface faces, initial stable step %.4g s\n",
+               name().c_str(), solver_->nodes().size(), solver_->num_elements(),
+               solver_->fully_integrated_elements().size(), solver_->surface_faces().size(), solver_->stable_dt());
   Mesh mesh{solver_->nodes().x, solver_->nodes().y, solver_->nodes().z, solver_->elements()};
   quality_ = mesh_quality(mesh);
   std::fprintf(stderr, "%s: mesh quality (Verdict): largest edge ratio %.4g (element %d), smallest scaled Jacobian %.4g "
@@ -263,6 +265,7 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
     const Eigen::Vector3d m = solver_->momentum();
     s.set("nodes", solver_->nodes().size());
     s.set("elements", solver_->num_elements());
+    s.set("fully_integrated_elements", static_cast<long long>(solver_->fully_integrated_elements().size()));
     s.set("steps", solver_->steps());
     s.set("time_reached", solver_->time());
     s.set("snapshots", static_cast<long long>(series_->count()));

@@ -24,14 +24,19 @@
 namespace awj::fem {
 namespace {
 
-constexpr double kRadiusReference = 7.12e-3;  // Simo 1992
-constexpr double kLengthReference = 21.45e-3;  // Simo 1992; Zienkiewicz & Taylor
+constexpr double kRadiusReference = 7.12e-3;     // Simo 1992
+constexpr double kRadiusQ1P0Reference = 7.22e-3;  // converged Q1/P0 hexahedra, Foulk et al. 2021
+constexpr double kLengthReference = 21.45e-3;     // Simo 1992; Zienkiewicz & Taylor
 constexpr double kTolerance = 0.03;
 
-TEST(TaylorBar, FinalRadiusAndLengthMatchSimo1992) {
+// The case as written (one-point bricks) or with every element fully
+// integrated (fem.full_integration: the mean-dilatation Q1/P0 brick).
+void expect_taylor_shape(bool full_integration, double radius_reference) {
   const cases::Case c = protocol::load_case(std::string(AWJ_SOURCE_DIR) + "/cases/taylor_bar.textproto");
   ASSERT_EQ(c.fem().plastic().failure_strain(), 0.0);  // the copper does not fail: no erosion
-  Solver solver(config_from_case(c.fem()));
+  Config config = config_from_case(c.fem());
+  config.full_integration = full_integration;
+  Solver solver(config);
   const double kinetic0 = solver.kinetic_energy();
   const auto t0 = std::chrono::steady_clock::now();
   solver.advance_to(c.end_time());
@@ -44,15 +49,21 @@ TEST(TaylorBar, FinalRadiusAndLengthMatchSimo1992) {
     length = std::max(length, n.z[k]);
   }
   const double hourglass = solver.hourglass_energy(), internal = solver.internal_energy();
-  std::printf("Taylor bar, %d hexahedra, %lld steps, %.1f s: radius %.4f mm (%+.2f %%), length %.4f mm (%+.2f %%), "
-              "hourglass / internal energy %.4f, kinetic / initial %.2e\n",
-              solver.num_elements(), solver.steps(), seconds, radius * 1e3,
-              100 * (radius / kRadiusReference - 1), length * 1e3, 100 * (length / kLengthReference - 1),
-              hourglass / internal, solver.kinetic_energy() / kinetic0);
-  EXPECT_NEAR(radius / kRadiusReference, 1.0, kTolerance);
+  std::printf("Taylor bar, %d hexahedra (%zu fully integrated), %lld steps, %.1f s: radius %.4f mm (%+.2f %%), "
+              "length %.4f mm (%+.2f %%), hourglass / internal energy %.4f, kinetic / initial %.2e\n",
+              solver.num_elements(), solver.fully_integrated_elements().size(), solver.steps(), seconds,
+              radius * 1e3, 100 * (radius / radius_reference - 1), length * 1e3,
+              100 * (length / kLengthReference - 1), hourglass / internal, solver.kinetic_energy() / kinetic0);
+  EXPECT_NEAR(radius / radius_reference, 1.0, kTolerance);
   EXPECT_NEAR(length / kLengthReference, 1.0, kTolerance);
   EXPECT_LT(hourglass, 0.1 * internal);
   EXPECT_LT(solver.kinetic_energy(), 0.01 * kinetic0);
+}
+
+TEST(TaylorBar, FinalRadiusAndLengthMatchSimo1992) { expect_taylor_shape(false, kRadiusReference); }
+
+TEST(TaylorBar, FullyIntegratedTheFinalShapeIsThatOfConvergedQ1P0Hexahedra) {
+  expect_taylor_shape(true, kRadiusQ1P0Reference);
 }
 
 }  // namespace

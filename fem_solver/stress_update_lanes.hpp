@@ -1,0 +1,166 @@
+#pragma once
+// The stress update of kLanes material points at once, one per SIMD lane:
+// the Jaumann update of elastic_material.cpp, then the MAT_003 radial return
+// of plastic_kinematic.cpp or the Johnson-Cook return of johnson_cook.cpp,
+// term for term and in the same order, so that the results agree with them to
+// round-off. Used by the one-point element loop (element_loop.cpp, a point
+// per element) and the fully integrated one (selective_reduced_hex.cpp, a
+// Gauss point of eight elements); both compile it for several instruction
+// sets, so it is inlined (AWJ_LANE_INLINE).
+
+#include <cmath>
+
+#include "fem_solver/element_loop.hpp"
+#include "fem_solver/hex8_lanes.hpp"
+#include "fem_solver/johnson_cook.hpp"
+
+namespace awj::fem {
+namespace lanes {
+
+inline constexpr int W = kLanes;
+
+// Symmetric tensor per lane, xx yy zz xy yz zx.
+struct LaneTensor {
+  double c[6][W];
+};
+
+// The material after the Jaumann update: none, MAT_003 or Johnson-Cook.
+enum class Model { Elastic, Kinematic, JohnsonCook };
+
+// Johnson-Cook history per lane besides the plastic strain, and the size
+// factor on its failure strain (failure_strain_scale).
+struct LaneJohnsonCook {
+  double temperature[W], damage[W], failure_scale[W];
+};
+
+// The six entries r00 r11 r22 r01 r12 r20 of R = W m - m W for the spin
+// w = {{0, wxy, -wzx}, {-wxy, 0, wyz}, {wzx, -wyz, 0}} and a symmetric m
+// (xx yy zz xy yz zx): the Jaumann rotation term of elastic_material.cpp and
+// plastic_kinematic.cpp, summed over k in the same order.
+AWJ_LANE_INLINE void jaumann_rotation(double wxy, double wyz, double wzx, const double m6[6], double r6[6]) {
+  const double w[3][3] = {{0, wxy, -wzx}, {-wxy, 0, wyz}, {wzx, -wyz, 0}};
+  const double m[3][3] = {{m6[0], m6[3], m6[5]}, {m6[3], m6[1], m6[4]}, {m6[5], m6[4], m6[2]}};
+  constexpr int row[6] = {0, 1, 2, 0, 1, 2}, col[6] = {0, 1, 2, 1, 2, 0};
+  for (int c = 0; c < 6; ++c) {
+    const int i = row[c], j = col[c];
+    double sum = 0;
+    for (int k = 0; k < 3; ++k) sum += w[i][k] * m[k][j] - m[i][k] * w[k][j];
+    r6[c] = sum;
+  }
+}
+
+// Stress update of each lane: jaumann_update (elastic_material.cpp), then
+// for Kinematic the radial return of plastic_kinematic_return, for
+// JohnsonCook johnson_cook_return; the stress power at the mid-step stress
+// (sigma_old + sigma_new) / 2 times dt V_mid into element_work, the plastic
+// work per unit volume into plastic_power.
+template <Model M>
+AWJ_LANE_INLINE void stress_update_lanes(const ElementLoopInput& in, const double L[3][3][W], const double rate_scale[W],
+                                const double volume_mid[W], LaneTensor& s, LaneTensor& alpha,
+                                double plastic_strain[W], LaneJohnsonCook& jc, double element_work[W],
+                                double plastic_power[W]) {
+  const double dt = in.dt;
+  const LameConstants lame = in.lame;
+  const double two_mu = 2.0 * lame.mu;
+  // (No 'omp simd' here: GCC 12 then fails on the small local arrays; its
+  // own loop vectorizer takes the loop.)
+  for (int l = 0; l < W; ++l) {
+    const double dxx = L[0][0][l], dyy = L[1][1][l], dzz = L[2][2][l];
+    const double dxy = 0.5 * (L[0][1][l] + L[1][0][l]);
+    const double dyz = 0.5 * (L[1][2][l] + L[2][1][l]);
+    const double dzx = 0.5 * (L[2][0][l] + L[0][2][l]);
+    const double wxy = 0.5 * (L[0][1][l] - L[1][0][l]);
+    const double wyz = 0.5 * (L[1][2][l] - L[2][1][l]);
+    const double wzx = 0.5 * (L[2][0][l] - L[0][2][l]);
+    const double old[6] = {s.c[0][l], s.c[1][l], s.c[2][l], s.c[3][l], s.c[4][l], s.c[5][l]};
+    double r[6];
+    jaumann_rotation(wxy, wyz, wzx, old, r);
+    // Hooke's law in rate form: sigma_dot^J = lambda tr(D) I + 2 mu D.
+    const double lambda_trace = lame.lambda * (dxx + dyy + dzz);
+    double sn[6] = {old[0] + dt * (lambda_trace + two_mu * dxx + r[0]),
+                    old[1] + dt * (lambda_trace + two_mu * dyy + r[1]),
+                    old[2] + dt * (lambda_trace + two_mu * dzz + r[2]),
+                    old[3] + dt * (two_mu * dxy + r[3]),
+                    old[4] + dt * (two_mu * dyz + r[4]),
+                    old[5] + dt * (two_mu * dzx + r[5])};
+    plastic_power[l] = 0;
+    if constexpr (M == Model::JohnsonCook) {
+      // The Johnson-Cook return (johnson_cook.cpp), lane by lane: its Newton
+      // iteration has no SIMD form.
+      JohnsonCookHistory h{plastic_strain[l], jc.temperature[l], jc.damage[l]};
+      plastic_power[l] = johnson_cook_return(in.johnson_cook, lame.mu, in.density, dt, jc.failure_scale[l], sn, h);
+      plastic_strain[l] = h.plastic_strain;
+      jc.temperature[l] = h.temperature;
+      jc.damage[l] = h.damage;
+    }
+    if constexpr (M == Model::Kinematic) {
+      // MAT_003 radial return (plastic_kinematic.cpp): rotate the back
+      // stress with the same spin, return the relative deviatoric trial
+      // stress xi = s - alpha to the yield surface.
+      const PlasticKinematic& pk = in.plastic;
+      const double G = lame.mu, Ep = in.hardening_modulus;
+      double a[6] = {alpha.c[0][l], alpha.c[1][l], alpha.c[2][l], alpha.c[3][l], alpha.c[4][l], alpha.c[5][l]};
+      double ra[6];
+      jaumann_rotation(wxy, wyz, wzx, a, ra);
+      for (int c = 0; c < 6; ++c) a[c] += dt * ra[c];
+      const double mean = (sn[0] + sn[1] + sn[2]) / 3.0;
+      const double xi[6] = {sn[0] - mean - a[0], sn[1] - mean - a[1], sn[2] - mean - a[2],
+                            sn[3] - a[3],        sn[4] - a[4],        sn[5] - a[5]};
+      const double xi_norm2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] +
+                              2.0 * (xi[3] * xi[3] + xi[4] * xi[4] + xi[5] * xi[5]);
+      const double effective = std::sqrt(1.5 * xi_norm2);
+      const double yield = (pk.yield_stress + pk.beta * Ep * plastic_strain[l]) * rate_scale[l];
+      const double f = effective - yield;
+      const bool yielding = f > 0;
+      // d eps_p = f / (3 G + E_p); s_new = s_trial - 2 G d eps_p n;
+      // alpha += (1 - beta) (2/3) E_p d eps_p n, n = (3/2) xi / |xi|_eff.
+      // (Evaluated in every lane and then selected, so the lanes need no branch.)
+      const double deps_trial = f / (3.0 * G + Ep);
+      const double deps = yielding ? deps_trial : 0.0;
+      const double k_stress_trial = 3.0 * G * deps / effective;
+      const double k_alpha_trial = (1.0 - pk.beta) * Ep * deps / effective;
+      const double k_stress = yielding ? k_stress_trial : 0.0;
+      const double k_alpha = yielding ? k_alpha_trial : 0.0;
+      for (int c = 0; c < 6; ++c) {
+        sn[c] -= k_stress * xi[c];
+        a[c] += k_alpha * xi[c];
+      }
+      // Plastic work sigma_new : d eps^p, d eps^p = (3/2) deps xi / eff.
+      const double mean_new = (sn[0] + sn[1] + sn[2]) / 3.0;
+      const double snew[6] = {sn[0] - mean_new, sn[1] - mean_new, sn[2] - mean_new, sn[3], sn[4], sn[5]};
+      double work = 0;
+      for (int c = 0; c < 6; ++c) work += (c < 3 ? 1.0 : 2.0) * snew[c] * xi[c];
+      work *= 1.5 * deps / effective;
+      plastic_power[l] = yielding ? work : 0.0;
+      plastic_strain[l] += deps;
+      for (int c = 0; c < 6; ++c) alpha.c[c][l] = a[c];
+    }
+    // Stress power per unit volume sigma : D at the mid-step stress.
+    const double power = 0.5 * ((old[0] + sn[0]) * dxx + (old[1] + sn[1]) * dyy + (old[2] + sn[2]) * dzz) +
+                         ((old[3] + sn[3]) * dxy + (old[4] + sn[4]) * dyz + (old[5] + sn[5]) * dzx);
+    element_work[l] = dt * volume_mid[l] * power;
+    for (int c = 0; c < 6; ++c) s.c[c][l] = sn[c];
+  }
+}
+
+// Cowper-Symonds (MAT_003): the yield stress is scaled by
+// 1 + (eps_dot / C)^(1/p), eps_dot = sqrt(2/3 D':D'); 1 when off or for
+// Johnson-Cook (apart, as std::pow has no SIMD form).
+AWJ_LANE_INLINE void cowper_symonds_scale_lanes(const ElementLoopInput& in, const double L[3][3][W], double rate_scale[W]) {
+  for (int l = 0; l < W; ++l) rate_scale[l] = 1.0;
+  if (!(in.plastic.enabled && in.plastic.cs_c > 0 && in.plastic.cs_p > 0)) return;
+  for (int l = 0; l < W; ++l) {
+    const double dxx = L[0][0][l], dyy = L[1][1][l], dzz = L[2][2][l];
+    const double dxy = 0.5 * (L[0][1][l] + L[1][0][l]);
+    const double dyz = 0.5 * (L[1][2][l] + L[2][1][l]);
+    const double dzx = 0.5 * (L[2][0][l] + L[0][2][l]);
+    const double dm = (dxx + dyy + dzz) / 3.0;
+    const double dd = (dxx - dm) * (dxx - dm) + (dyy - dm) * (dyy - dm) + (dzz - dm) * (dzz - dm) +
+                      2.0 * (dxy * dxy + dyz * dyz + dzx * dzx);
+    const double rate = std::sqrt(2.0 / 3.0 * dd);
+    rate_scale[l] = 1.0 + std::pow(rate / in.plastic.cs_c, 1.0 / in.plastic.cs_p);
+  }
+}
+
+}  // namespace lanes
+}  // namespace awj::fem
