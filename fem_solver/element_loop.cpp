@@ -212,30 +212,9 @@ void element_batch(const ElementLoopInput& in, ElementState& st, double* force_o
 
 ElementLoopTotals element_loop(const ElementLoopInput& in, ElementState& state, double* force) {
   const int batches = (in.count + W - 1) / W;
-  double internal_work = 0, hourglass_work = 0, plastic_work = 0;
-  double smallest = std::numeric_limits<double>::infinity();
-  int inverted = 0, failed = 0, first_inverted = std::numeric_limits<int>::max();
-#pragma omp parallel for reduction(+ : internal_work, hourglass_work, plastic_work, inverted, failed) \
-    reduction(min : smallest, first_inverted) schedule(static) if (in.count >= kMinParallelLoop)
-  for (int b = 0; b < batches; ++b) {
-    ElementLoopTotals t;
-    element_batch(in, state, force, b * W, t);
-    internal_work += t.internal_work;
-    hourglass_work += t.hourglass_work;
-    plastic_work += t.plastic_work;
-    smallest = std::min(smallest, t.smallest_step);
-    inverted += t.inverted;
-    first_inverted = std::min(first_inverted, t.first_inverted);
-    failed += t.failed;
-  }
   ElementLoopTotals totals;
-  totals.internal_work = internal_work;
-  totals.hourglass_work = hourglass_work;
-  totals.plastic_work = plastic_work;
-  totals.smallest_step = smallest;
-  totals.inverted = inverted;
-  totals.first_inverted = first_inverted;
-  totals.failed = failed;
+#pragma omp parallel for reduction(merge_totals : totals) schedule(static) if (in.count >= kMinParallelLoop)
+  for (int b = 0; b < batches; ++b) element_batch(in, state, force, b * W, totals);
   return totals;
 }
 

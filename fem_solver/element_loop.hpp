@@ -10,6 +10,7 @@
 // itself, called lane by lane. Threads take whole batches and write only
 // their own elements' entries; nothing is allocated.
 
+#include <algorithm>
 #include <array>
 #include <limits>
 
@@ -45,7 +46,20 @@ struct ElementLoopTotals {
   int inverted = 0;  // elements with a non-positive volume: untouched, force zero
   int first_inverted = std::numeric_limits<int>::max();  // the lowest index among them
   int failed = 0;    // elements that met a failure criterion: state.eroded = 2
+
+  // Sums and minima of two parts of the element loop.
+  void add(const ElementLoopTotals& o) {
+    internal_work += o.internal_work;
+    hourglass_work += o.hourglass_work;
+    plastic_work += o.plastic_work;
+    smallest_step = std::min(smallest_step, o.smallest_step);
+    inverted += o.inverted;
+    first_inverted = std::min(first_inverted, o.first_inverted);
+    failed += o.failed;
+  }
 };
+// The threads' totals of a parallel element loop, merged.
+#pragma omp declare reduction(merge_totals : ElementLoopTotals : omp_out.add(omp_in))
 
 // Writes force[24 e + 3 a + i] (zero for failed and inverted elements, left
 // alone for eroded ones) and the state's stress, back stress, plastic strain,

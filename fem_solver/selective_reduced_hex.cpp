@@ -359,29 +359,10 @@ bool hex_point_gradients(const HexVectors& p, HexPointGradients& out) {
 
 ElementLoopTotals selective_reduced_loop(const ElementLoopInput& in, const int* selected, int count,
                                          ElementState& state, GaussPointState& points, double* force) {
-  double internal_work = 0, plastic_work = 0;
-  double smallest = std::numeric_limits<double>::infinity();
-  int inverted = 0, failed = 0, first_inverted = std::numeric_limits<int>::max();
   const int batches = (count + W - 1) / W;
-#pragma omp parallel for reduction(+ : internal_work, plastic_work, inverted, failed) \
-    reduction(min : smallest, first_inverted) schedule(static) if (count >= kMinParallelLoop / kGaussPoints)
-  for (int b = 0; b < batches; ++b) {
-    ElementLoopTotals t;
-    selective_reduced_batch(in, selected, count, b * W, state, points, force, t);
-    internal_work += t.internal_work;
-    plastic_work += t.plastic_work;
-    smallest = std::min(smallest, t.smallest_step);
-    inverted += t.inverted;
-    first_inverted = std::min(first_inverted, t.first_inverted);
-    failed += t.failed;
-  }
   ElementLoopTotals totals;
-  totals.internal_work = internal_work;
-  totals.plastic_work = plastic_work;
-  totals.smallest_step = smallest;
-  totals.inverted = inverted;
-  totals.first_inverted = first_inverted;
-  totals.failed = failed;
+#pragma omp parallel for reduction(merge_totals : totals) schedule(static) if (count >= kMinParallelLoop / kGaussPoints)
+  for (int b = 0; b < batches; ++b) selective_reduced_batch(in, selected, count, b * W, state, points, force, totals);
   return totals;
 }
 

@@ -272,16 +272,9 @@ int Solver::compute_element_forces(double dt) {
   in.johnson_cook = config_.material.johnson_cook;
   in.skip = full_elements_.empty() ? nullptr : one_point_skip_.data();
   ElementLoopTotals totals = element_loop(in, state_, element_force_.data());
-  if (!full_elements_.empty()) {
-    const ElementLoopTotals full = selective_reduced_loop(in, full_elements_.data(), static_cast<int>(full_elements_.size()),
-                                                          state_, points_, element_force_.data());
-    totals.internal_work += full.internal_work;
-    totals.plastic_work += full.plastic_work;
-    totals.smallest_step = std::min(totals.smallest_step, full.smallest_step);
-    totals.inverted += full.inverted;
-    totals.first_inverted = std::min(totals.first_inverted, full.first_inverted);
-    totals.failed += full.failed;
-  }
+  if (!full_elements_.empty())
+    totals.add(selective_reduced_loop(in, full_elements_.data(), static_cast<int>(full_elements_.size()), state_,
+                                      points_, element_force_.data()));
   internal_energy_ += totals.internal_work;
   hourglass_energy_ += totals.hourglass_work;
   plastic_work_ += totals.plastic_work;
