@@ -4,8 +4,9 @@
 # work, where the energy the run brought went (the target, the jet's heat, the
 # contact), the signed energy residual against it
 # (coupler/coupling/energy_balance.hpp), energy created said as such,
-# particles that got through the contact, the abrasive's impacts, and the
-# coupler's warning.
+# particles that got through the contact, the abrasive's impacts, the
+# coupler's warning, and a warning when the target's hourglass energy is above
+# 10 % of its internal energy.
 #   scripts/summary_line.sh OUT_DIR      reads OUT_DIR/*_summary.json, prints to stdout
 set -uo pipefail
 out=${1:?usage: summary_line.sh OUT_DIR}
@@ -51,4 +52,16 @@ fi
 echo "$line"
 warning=$(sed -n 's/.*"warning": "\(.*\)".*/\1/p' "$out/coupler_summary.json" 2>/dev/null | head -n 1 || true)
 [[ -n $warning ]] && echo "run_coupled.sh: WARNING: $warning"
+# The target's hourglass energy against its internal energy, eroded elements
+# included: above 10 % (the LS-DYNA guideline) the one-point bricks' hourglass
+# control, not the material, has taken a share of the work that sets the answer.
+fem="$out/fem_solver_summary.json"
+hourglass=$(value "$fem" hourglass_energy_final) internal=$(value "$fem" internal_energy_final)
+if [[ -n $hourglass && -n $internal ]]; then
+  awk -v h="$hourglass" -v eh="$(value "$fem" eroded_hourglass_energy)" -v i="$internal" \
+      -v ei="$(value "$fem" eroded_internal_energy)" 'BEGIN {
+    hg = h + eh; ie = i + ei
+    if (ie > 0 && hg > 0.1 * ie)
+      printf "run_coupled.sh: WARNING: the target'"'"'s hourglass energy is %.0f %% of its internal energy (above 10 %%, the LS-DYNA guideline): the hourglass control of its one-point bricks took work that the material would have; integrate the struck elements fully (fem.full_integration, docs/cases.md)\n", 100 * hg / ie }'
+fi
 exit 0

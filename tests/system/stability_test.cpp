@@ -76,6 +76,33 @@ TEST(Stability, TheLastLineSaysEnergyCreatedByTheContactWithItsSign) {
   EXPECT_NE(r.output.find("run_coupled.sh: WARNING: the coupled energy grew"), std::string::npos) << r.output;
 }
 
+// The last line's hourglass check: the target's hourglass energy, eroded
+// elements included, against its internal energy, likewise; above 10 % (the
+// LS-DYNA guideline) the line says that the answer depends on the hourglass
+// control and names the field that takes it out; at or below, nothing.
+TEST(Stability, TheLastLineWarnsWhenTheTargetsHourglassEnergyIsAboveATenthOfItsInternalEnergy) {
+  auto line = [](const std::string& name, double hourglass, double eroded_hourglass) {
+    const std::string out = fresh_out_dir(name);
+    std::ofstream(out + "/coupler_summary.json") << "{\n  \"wall_seconds\": 1.5\n}\n";
+    std::ofstream(out + "/fem_solver_summary.json")
+        << "{\n  \"results\": {\n    \"internal_energy_final\": 0.012,\n    \"hourglass_energy_final\": " << hourglass
+        << ",\n    \"eroded_internal_energy\": 0.003,\n    \"eroded_hourglass_energy\": " << eroded_hourglass
+        << "\n  }\n}\n";
+    const Result r = run(source_path("scripts/summary_line.sh") + " " + out);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
+  };
+  // 0.0135 + 0.0055 J against 0.012 + 0.003 J: 127 %.
+  const std::string high = line("stability_hourglass_high", 0.0135, 0.0055);
+  EXPECT_NE(high.find("run_coupled.sh: WARNING: the target's hourglass energy is 127 % of its internal energy"),
+            std::string::npos)
+      << high;
+  EXPECT_NE(high.find("fem.full_integration"), std::string::npos) << high;
+  // 0.001 + 0.0004 J against 0.015 J: 9.3 %, no warning.
+  const std::string low = line("stability_hourglass_low", 0.001, 0.0004);
+  EXPECT_EQ(low.find("hourglass"), std::string::npos) << low;
+}
+
 // The steady normal force of a jet_on_plate run against rho A v^2, over the
 // phase JetOnPlate.SteadyNormalForceEqualsMomentumFluxRhoAV2 takes: from four
 // jet-diameter transits after impact to two before the tail arrives.
