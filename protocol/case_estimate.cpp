@@ -32,6 +32,9 @@ constexpr double kBytesPerWallParticle = 59 + 52 + 35 + 2 * 64;
 // snapshot's stress, von Mises and eroded flag (64 B); surface.cpp: six face
 // records (about 40 B each) while the exterior faces are found.
 constexpr double kBytesPerElement = 145 + 64 + 192 + 32 + 64 + 240;
+// fem_solver/selective_reduced_hex.hpp: a fully integrated brick's Gauss
+// points, 8 x 15 doubles of history (960 B); its index and skip flag (5 B).
+constexpr double kBytesPerFullyIntegratedElement = 8 * 15 * 8 + 5;
 // fem_solver/nodes.hpp: 16 doubles (128 B); the mesh's coordinates (24 B);
 // solver.hpp: internal accelerations (24 B), prescribed-dof index (12 B), slot
 // offset and live flag (5 B); the snapshot's displacement, velocity and
@@ -249,6 +252,10 @@ Fem estimate_mesh(const cases::FemCase& f, CaseEstimate& e) {
   }
   e.elements = elements, e.nodes = nodes;
   add(e, "fem: elements", field, elements, kBytesPerElement);
+  // Every element counted where regions select fewer: an upper bound.
+  if (f.has_full_integration())
+    add(e, "fem: Gauss points of the fully integrated bricks", "fem.full_integration", elements,
+        kBytesPerFullyIntegratedElement);
   add(e, "fem: nodes", field, nodes, kBytesPerNode);
   out.max_speed = norm(f.initial_velocity());
   for (const auto& r : f.initial_velocity_region()) out.max_speed = std::max(out.max_speed, norm(r.velocity()));

@@ -53,7 +53,7 @@ void FemParticipant::configure(const wire::Welcome& w) {
   peak_wall_force_.assign(config.walls.size(), 0.0);
   connectivity_.clear();
   for (const auto& e : solver_->elements()) connectivity_.insert(connectivity_.end(), e.begin(), e.end());
-  std::fprintf(stderr, "%s: %d nodes, %d hexahedra (%zu fully integrated, the rest one-point with hourglass control), "
+  std::fprintf(stderr, "%s: %d nodes, %d hexahedra (%zu of them fully integrated), "
                "%zu surface faces, initial stable step %.4g s\n",
                name().c_str(), solver_->nodes().size(), solver_->num_elements(),
                solver_->fully_integrated_elements().size(), solver_->surface_faces().size(), solver_->stable_dt());

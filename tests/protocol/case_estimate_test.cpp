@@ -30,6 +30,29 @@ TEST(CaseEstimate, MeshCountsAreTheMeshersOwn) {
   EXPECT_EQ(e.nodes, 2366);
 }
 
+TEST(CaseEstimate, FullIntegrationAddsTheGaussPointsOfEveryElement) {
+  // fem_solver/selective_reduced_hex.hpp: 8 points x 15 doubles of history
+  // per fully integrated brick and its 5 B of index and flag; with regions,
+  // every element is still counted (an upper bound).
+  const std::string block = R"(end_time: 1e-6
+fem { mesh { x { min: 0 max: 1e-3 cells: 10 } y { min: 0 max: 1e-3 cells: 10 } z { min: 0 max: 1e-3 cells: 10 } }
+      FULL }
+)";
+  auto gauss_points = [&](const std::string& full) {
+    const CaseEstimate e = estimate_case(parse_case(replace(block, "FULL", full), "block.textproto"));
+    for (const Demand& d : e.demands)
+      if (d.what == "fem: Gauss points of the fully integrated bricks") return d;
+    return Demand{};
+  };
+  EXPECT_EQ(gauss_points("").count, 0);
+  const Demand all = gauss_points("full_integration { }");
+  EXPECT_EQ(all.count, 1000);
+  EXPECT_EQ(all.bytes, 1000 * (8 * 15 * 8 + 5.0));
+  EXPECT_EQ(all.field, "fem.full_integration");
+  EXPECT_EQ(gauss_points("full_integration { region { lo { x: 0 y: 0 z: 0 } hi { x: 1e-4 y: 1e-4 z: 1e-4 } } }").count,
+            1000);
+}
+
 TEST(CaseEstimate, JetParticlesAreTheLatticeCountWithinTheDiscsRim) {
   // cases/jet_on_plate.textproto: 8100 particles (docs/cases.md). The disc's
   // area in lattice cells misses the lattice points on its rim: ten across
