@@ -34,11 +34,23 @@ name=$(basename "$case_file" .textproto)
 out=${out:-out/$name}
 mkdir -p "$out"
 
-# Build if needed (AWJ_BIN_DIR points at ready binaries, e.g. from the tests).
+# Build the three programs if one is missing or a source is newer than the
+# oldest of them (a cheap check: no CMake call on an up-to-date tree).
+# AWJ_BIN_DIR points at ready binaries instead (e.g. from the tests).
 bin=${AWJ_BIN_DIR:-}
 if [[ -z $bin ]]; then
-  "$root/scripts/setup.sh" || exit 1
   bin=$root/build/bin
+  programs=(coupler sph_solver fem_solver)
+  stale=""
+  for p in "${programs[@]}"; do [[ -x $bin/$p ]] || stale=1; done
+  if [[ -z $stale ]]; then
+    oldest=$(ls -t "${programs[@]/#/$bin/}" | tail -n 1)
+    newer=$(find "$root/CMakeLists.txt" "$root/protocol" "$root/sph_solver" "$root/fem_solver" "$root/coupler" \
+                 \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.proto' -o -name 'CMakeLists.txt' \) \
+                 -newer "$oldest" -print -quit)
+    [[ -n $newer ]] && stale=1
+  fi
+  if [[ -n $stale ]]; then "$root/scripts/setup.sh" "${programs[@]}" || exit 1; fi
 fi
 
 kind=$("$bin/coupler" --case "$case_file" --check) || exit 2

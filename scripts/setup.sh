@@ -1,7 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs (when run as root; otherwise
 # prints the one apt-get line to run) and builds it in build/ (Release).
-#   scripts/setup.sh            install if needed, then configure and build
+#   scripts/setup.sh                     install if needed, configure, build everything
+#   scripts/setup.sh coupler fem_solver  the same, building only these targets
+# It configures only when build/ has no CMake cache yet (the build itself
+# reconfigures when a CMakeLists.txt changed), and prints one line saying
+# what it builds and where the log is.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -27,7 +31,13 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >"$root/build.log" 2>&1 ||
-  { cat "$root/build.log" >&2; exit 1; }
-cmake --build "$root/build" -j"$jobs" >>"$root/build.log" 2>&1 ||
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+echo "setup: building ${*:-everything} in $root/build (log: $root/build.log)" >&2
+: >"$root/build.log"
+if [[ ! -f $root/build/CMakeCache.txt ]]; then
+  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >>"$root/build.log" 2>&1 ||
+    { cat "$root/build.log" >&2; exit 1; }
+fi
+cmake --build "$root/build" -j"$jobs" "${targets[@]}" >>"$root/build.log" 2>&1 ||
   { grep -E "error|Error" "$root/build.log" | head -n 40 >&2; echo "setup: build failed, see build.log" >&2; exit 1; }

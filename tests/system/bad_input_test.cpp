@@ -3,7 +3,9 @@
 // Also what a participant sees when its peer never comes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 
 #include "run_support.hpp"
@@ -32,6 +34,34 @@ TEST(BadInput, RunCoupledRefusesNegativeDensityWithExitCode2BeforeStartingAnythi
             std::string::npos)
       << r.output;
   EXPECT_FALSE(std::ifstream(out + "/coupler.log").good()) << "nothing may start on a refused case";
+}
+
+// On a built tree run_coupled.sh checks that its programs are up to date
+// without calling CMake, so a refused case is refused at once: the issue's
+// bound is 2 s. Skipped where the suite's programs are not the tree's
+// build/bin, or a source changed since they were built (then
+// run_coupled.sh rebuilds them, as it should).
+TEST(BadInput, ARefusedCaseIsRefusedInUnderTwoSecondsOnABuiltTree) {
+  namespace fs = std::filesystem;
+  constexpr double kSecondsLimit = 2.0;
+  const fs::path bin = source_path("build/bin");
+  std::error_code ec;
+  if (!fs::equivalent(bin, AWJ_BIN_DIR, ec)) GTEST_SKIP() << "the suite's programs are not in " << bin;
+  fs::file_time_type oldest = fs::file_time_type::max();
+  for (const char* p : {"coupler", "sph_solver", "fem_solver"}) oldest = std::min(oldest, fs::last_write_time(bin / p));
+  for (const char* dir : {"protocol", "sph_solver", "fem_solver", "coupler"})
+    for (const auto& f : fs::recursive_directory_iterator(source_path(dir)))
+      if (f.is_regular_file() && f.last_write_time() > oldest)
+        GTEST_SKIP() << f.path() << " is newer than the programs: run_coupled.sh would rebuild them";
+  const std::string out = fresh_out_dir("bad_density_fast");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = run("env -u AWJ_BIN_DIR " + source_path("run_coupled.sh") + " " + write_case(out, kSmallCoupled) +
+                       " --out " + out);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("fem.material.density = -7860"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("setup: building"), std::string::npos) << r.output;
+  EXPECT_LT(seconds, kSecondsLimit) << r.output;
 }
 
 TEST(BadInput, CouplerRefusesUnknownFieldWithExitCode2) {
