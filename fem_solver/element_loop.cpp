@@ -7,7 +7,7 @@
 #include "fem_solver/hex8_lanes.hpp"
 #include "fem_solver/johnson_cook.hpp"
 #include "fem_solver/parallel.hpp"
-#include "fem_solver/stress_update_lanes.hpp"
+#include "fem_solver/element_lanes.hpp"
 
 namespace awj::fem {
 namespace {
@@ -32,26 +32,8 @@ void element_batch(const ElementLoopInput& in, ElementState& st, double* force_o
   if (live_count == 0) return;  // eroded elements: their force slots stay zero
 
   LaneVectors p, v, mid;
-  for (int l = 0; l < W; ++l) {
-    const std::array<int, 8>& element = in.elements[elem[l]];
-    for (int a = 0; a < 8; ++a) {
-      const int n = element[a];
-      p.x[a][l] = in.x[n];
-      p.y[a][l] = in.y[n];
-      p.z[a][l] = in.z[n];
-      v.x[a][l] = in.vx[n];
-      v.y[a][l] = in.vy[n];
-      v.z[a][l] = in.vz[n];
-    }
-  }
+  lanes::gather_corners_lanes(in, elem, p, v, mid);
   const double dt = in.dt;
-  for (int a = 0; a < 8; ++a)
-#pragma omp simd
-    for (int l = 0; l < W; ++l) {
-      mid.x[a][l] = p.x[a][l] - 0.5 * dt * v.x[a][l];
-      mid.y[a][l] = p.y[a][l] - 0.5 * dt * v.y[a][l];
-      mid.z[a][l] = p.z[a][l] - 0.5 * dt * v.z[a][l];
-    }
   // Velocity gradient L = sum_a v_a (x) b_a with the uniform-gradient
   // b_a = (1/V) dV/dx_a (Flanagan & Belytschko 1981, IJNME 17:679) at the
   // mid-step configuration x^{n+1/2}: second-order accurate strain increment.

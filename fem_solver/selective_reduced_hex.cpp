@@ -7,7 +7,7 @@
 #include "fem_solver/erosion.hpp"
 #include "fem_solver/johnson_cook.hpp"
 #include "fem_solver/parallel.hpp"
-#include "fem_solver/stress_update_lanes.hpp"
+#include "fem_solver/element_lanes.hpp"
 
 namespace awj::fem {
 namespace {
@@ -148,23 +148,8 @@ void selective_reduced_batch(const ElementLoopInput& in, const int* selected, in
   }
   if (live_count == 0) return;
 
-  const double dt = in.dt;
   LaneVectors p, v, mid;
-  for (int l = 0; l < W; ++l) {
-    const std::array<int, 8>& element = in.elements[elem[l]];
-    for (int a = 0; a < 8; ++a) {
-      const int n = element[a];
-      p.x[a][l] = in.x[n], p.y[a][l] = in.y[n], p.z[a][l] = in.z[n];
-      v.x[a][l] = in.vx[n], v.y[a][l] = in.vy[n], v.z[a][l] = in.vz[n];
-    }
-  }
-  for (int a = 0; a < 8; ++a)
-#pragma omp simd
-    for (int l = 0; l < W; ++l) {
-      mid.x[a][l] = p.x[a][l] - 0.5 * dt * v.x[a][l];
-      mid.y[a][l] = p.y[a][l] - 0.5 * dt * v.y[a][l];
-      mid.z[a][l] = p.z[a][l] - 0.5 * dt * v.z[a][l];
-    }
+  lanes::gather_corners_lanes(in, elem, p, v, mid);
   LaneVectors mean_mid, mean;
   double volume_mid[W], volume[W];
   hex_volume_gradient_lanes(mid, mean_mid, volume_mid);

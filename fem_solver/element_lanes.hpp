@@ -1,13 +1,16 @@
 #pragma once
-// The stress update of kLanes material points at once, one per SIMD lane:
-// the Jaumann update of elastic_material.cpp, then the MAT_003 radial return
+// What the two element loops share, kLanes elements (or material points) at
+// once, one per SIMD lane: the gather of the corners at x^{n+1}, their
+// velocities v^{n+1/2} and the mid-step configuration, and the stress update
+// (the Jaumann update of elastic_material.cpp, then the MAT_003 radial return
 // of plastic_kinematic.cpp or the Johnson-Cook return of johnson_cook.cpp,
-// term for term and in the same order, so that the results agree with them to
-// round-off. Used by the one-point element loop (element_loop.cpp, a point
-// per element) and the fully integrated one (selective_reduced_hex.cpp, a
-// Gauss point of eight elements); both compile it for several instruction
+// term for term and in the same order, so that the results agree with them
+// to round-off). Used by the one-point element loop (element_loop.cpp, a
+// point per element) and the fully integrated one (selective_reduced_hex.cpp,
+// a Gauss point of eight elements); both compile it for several instruction
 // sets, so it is inlined (AWJ_LANE_INLINE).
 
+#include <array>
 #include <cmath>
 
 #include "fem_solver/element_loop.hpp"
@@ -141,6 +144,28 @@ AWJ_LANE_INLINE void stress_update_lanes(const ElementLoopInput& in, const doubl
     element_work[l] = dt * volume_mid[l] * power;
     for (int c = 0; c < 6; ++c) s.c[c][l] = sn[c];
   }
+}
+
+// Corners of the elements elem[0 .. W-1]: positions x^{n+1} into p,
+// velocities v^{n+1/2} into v, and x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2} into mid.
+AWJ_LANE_INLINE void gather_corners_lanes(const ElementLoopInput& in, const int elem[W], LaneVectors& p,
+                                          LaneVectors& v, LaneVectors& mid) {
+  for (int l = 0; l < W; ++l) {
+    const std::array<int, 8>& element = in.elements[elem[l]];
+    for (int a = 0; a < 8; ++a) {
+      const int n = element[a];
+      p.x[a][l] = in.x[n], p.y[a][l] = in.y[n], p.z[a][l] = in.z[n];
+      v.x[a][l] = in.vx[n], v.y[a][l] = in.vy[n], v.z[a][l] = in.vz[n];
+    }
+  }
+  const double dt = in.dt;
+  for (int a = 0; a < 8; ++a)
+#pragma omp simd
+    for (int l = 0; l < W; ++l) {
+      mid.x[a][l] = p.x[a][l] - 0.5 * dt * v.x[a][l];
+      mid.y[a][l] = p.y[a][l] - 0.5 * dt * v.y[a][l];
+      mid.z[a][l] = p.z[a][l] - 0.5 * dt * v.z[a][l];
+    }
 }
 
 // Cowper-Symonds (MAT_003): the yield stress is scaled by
