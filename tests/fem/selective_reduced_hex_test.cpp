@@ -53,44 +53,13 @@ TEST(SelectiveReducedHex, GaussPointGradientsReproduceLinearFieldsAndTheVolume) 
 // tests/fem/patch_test.cpp's distorted 3 x 3 x 3 patch, fully integrated.
 TEST(SelectiveReducedHex, PassesThePatchTestOnADistortedMesh) {
   Config config;
-  const double h = 1e-3;
-  config.mesh.x = {0.0, 3 * h, 3};
-  config.mesh.y = {0.0, 3 * h, 3};
-  config.mesh.z = {0.0, 3 * h, 3};
   config.full_integration = true;
-  Mesh mesh = build_box_mesh(config.mesh);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.3 * h, 0.3 * h);
-  std::vector<bool> boundary(mesh.num_nodes());
-  for (int n = 0; n < mesh.num_nodes(); ++n) {
-    const int i = n % 4, j = (n / 4) % 4, k = n / 16;
-    boundary[n] = i == 0 || i == 3 || j == 0 || j == 3 || k == 0 || k == 3;
-    if (boundary[n]) continue;
-    mesh.x[n] += jitter(rng);
-    mesh.y[n] += jitter(rng);
-    mesh.z[n] += jitter(rng);
-  }
-  Solver solver(config, mesh);
+  const test::DistortedPatch patch = test::distorted_patch(config);
+  Solver solver(config, patch.mesh);
   ASSERT_EQ(solver.fully_integrated_elements().size(), 27u);
-
   Eigen::Matrix3d G;
   G << 100.0, 30.0, -20.0, 30.0, -50.0, 10.0, -20.0, 10.0, 80.0;  // symmetric, 1/s
-  Nodes& nodes = solver.nodes_mutable();
-  for (int n = 0; n < nodes.size(); ++n) {
-    const Eigen::Vector3d v = G * Eigen::Vector3d(nodes.x0[n], nodes.y0[n], nodes.z0[n]);
-    nodes.vx[n] = v.x(), nodes.vy[n] = v.y(), nodes.vz[n] = v.z();
-    if (boundary[n]) solver.prescribe_velocity(n, v);
-  }
-  Eigen::Matrix3d strain = Eigen::Matrix3d::Zero();
-  for (int s = 0; s < 30; ++s) {
-    const double dt = solver.stable_dt();
-    strain += dt * G * (Eigen::Matrix3d::Identity() + (solver.time() + 0.5 * dt) * G).inverse();
-    solver.step(dt);
-  }
-  const ElasticMaterial m;
-  const double lambda = m.young * m.poisson / ((1 + m.poisson) * (1 - 2 * m.poisson));
-  const double mu = m.young / (2 * (1 + m.poisson));
-  const Eigen::Matrix3d stress = lambda * strain.trace() * Eigen::Matrix3d::Identity() + 2 * mu * strain;
+  const Eigen::Matrix3d stress = test::drive_linear_field(solver, patch.boundary, G, 30);
   const double scale = stress.cwiseAbs().maxCoeff();
   ASSERT_GT(scale, 1e6);
   const ElementState& e = solver.element_state();

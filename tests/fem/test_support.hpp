@@ -5,8 +5,10 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/Core>
+#include <Eigen/Dense>
+#include <vector>
 
+#include "fem_solver/box_mesher.hpp"
 #include "fem_solver/config.hpp"
 #include "fem_solver/hex8.hpp"
 #include "fem_solver/solver.hpp"
@@ -39,6 +41,59 @@ inline HexVectors distorted_hex(unsigned seed) {
     p.z[a] = 1e-3 * (affine[2][0] * xi[0] + affine[2][1] * xi[1] + affine[2][2] * xi[2] + 0.2);
   }
   return p;
+}
+
+// The patch of tests/fem/patch_test.cpp: 3 x 3 x 3 bricks of 1 mm whose
+// interior nodes are moved by up to 0.3 mm (seed 7); boundary[n] marks the
+// nodes on the outside. Sets config.mesh.
+struct DistortedPatch {
+  Mesh mesh;
+  std::vector<bool> boundary;
+};
+inline DistortedPatch distorted_patch(Config& config) {
+  const double h = 1e-3;
+  config.mesh.x = {0.0, 3 * h, 3};
+  config.mesh.y = {0.0, 3 * h, 3};
+  config.mesh.z = {0.0, 3 * h, 3};
+  DistortedPatch patch{build_box_mesh(config.mesh), {}};
+  Mesh& mesh = patch.mesh;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.3 * h, 0.3 * h);
+  patch.boundary.resize(mesh.num_nodes());
+  for (int n = 0; n < mesh.num_nodes(); ++n) {
+    const int i = n % 4, j = (n / 4) % 4, k = n / 16;
+    patch.boundary[n] = i == 0 || i == 3 || j == 0 || j == 3 || k == 0 || k == 3;
+    if (patch.boundary[n]) continue;
+    mesh.x[n] += jitter(rng);
+    mesh.y[n] += jitter(rng);
+    mesh.z[n] += jitter(rng);
+  }
+  return patch;
+}
+
+// Drives v = G x0 (symmetric G, 1/s) on the boundary nodes, every node
+// starting with it, for `steps` stable steps; returns the Hooke stress of the
+// discrete logarithmic strain sum_n dt_n G (I + t_{n+1/2} G)^-1, which is
+// what the mid-step velocity gradient of v = G x0 integrates to (no spin),
+// for the default ElasticMaterial.
+inline Eigen::Matrix3d drive_linear_field(Solver& solver, const std::vector<bool>& boundary, const Eigen::Matrix3d& G,
+                                          int steps) {
+  Nodes& nodes = solver.nodes_mutable();
+  for (int n = 0; n < nodes.size(); ++n) {
+    const Eigen::Vector3d v = G * Eigen::Vector3d(nodes.x0[n], nodes.y0[n], nodes.z0[n]);
+    nodes.vx[n] = v.x(), nodes.vy[n] = v.y(), nodes.vz[n] = v.z();
+    if (boundary[n]) solver.prescribe_velocity(n, v);
+  }
+  Eigen::Matrix3d strain = Eigen::Matrix3d::Zero();
+  for (int s = 0; s < steps; ++s) {
+    const double dt = solver.stable_dt();
+    strain += dt * G * (Eigen::Matrix3d::Identity() + (solver.time() + 0.5 * dt) * G).inverse();
+    solver.step(dt);
+  }
+  const ElasticMaterial m;
+  const double lambda = m.young * m.poisson / ((1 + m.poisson) * (1 - 2 * m.poisson));
+  const double mu = m.young / (2 * (1 + m.poisson));
+  return lambda * strain.trace() * Eigen::Matrix3d::Identity() + 2 * mu * strain;
 }
 
 // An elastic bar of 100 x 2 x 2 bricks (20 x 1 x 1 mm) in 1-D strain
