@@ -60,17 +60,7 @@ TEST(SelectiveReducedHex, PassesThePatchTestOnADistortedMesh) {
   Eigen::Matrix3d G;
   G << 100.0, 30.0, -20.0, 30.0, -50.0, 10.0, -20.0, 10.0, 80.0;  // symmetric, 1/s
   const Eigen::Matrix3d stress = test::drive_linear_field(solver, patch.boundary, G, 30);
-  const double scale = stress.cwiseAbs().maxCoeff();
-  ASSERT_GT(scale, 1e6);
-  const ElementState& e = solver.element_state();
-  for (int k = 0; k < solver.num_elements(); ++k) {
-    EXPECT_NEAR(e.sxx[k], stress(0, 0), 1e-9 * scale) << k;
-    EXPECT_NEAR(e.syy[k], stress(1, 1), 1e-9 * scale) << k;
-    EXPECT_NEAR(e.szz[k], stress(2, 2), 1e-9 * scale) << k;
-    EXPECT_NEAR(e.sxy[k], stress(0, 1), 1e-9 * scale) << k;
-    EXPECT_NEAR(e.syz[k], stress(1, 2), 1e-9 * scale) << k;
-    EXPECT_NEAR(e.szx[k], stress(2, 0), 1e-9 * scale) << k;
-  }
+  test::expect_uniform_stress(solver, stress);
   EXPECT_GT(solver.internal_energy(), 0.0);
   EXPECT_EQ(solver.hourglass_energy(), 0.0);
 }

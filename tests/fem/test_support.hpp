@@ -1,6 +1,8 @@
 #pragma once
 // Shared helpers for the FEM unit tests.
 
+#include <gtest/gtest.h>
+
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -94,6 +96,22 @@ inline Eigen::Matrix3d drive_linear_field(Solver& solver, const std::vector<bool
   const double lambda = m.young * m.poisson / ((1 + m.poisson) * (1 - 2 * m.poisson));
   const double mu = m.young / (2 * (1 + m.poisson));
   return lambda * strain.trace() * Eigen::Matrix3d::Identity() + 2 * mu * strain;
+}
+
+// Every element's stress is `stress`, to 1e-9 of its largest component
+// (round-off after the drive above).
+inline void expect_uniform_stress(const Solver& solver, const Eigen::Matrix3d& stress) {
+  const double scale = stress.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 1e6);
+  const ElementState& e = solver.element_state();
+  for (int k = 0; k < solver.num_elements(); ++k) {
+    EXPECT_NEAR(e.sxx[k], stress(0, 0), 1e-9 * scale) << k;
+    EXPECT_NEAR(e.syy[k], stress(1, 1), 1e-9 * scale) << k;
+    EXPECT_NEAR(e.szz[k], stress(2, 2), 1e-9 * scale) << k;
+    EXPECT_NEAR(e.sxy[k], stress(0, 1), 1e-9 * scale) << k;
+    EXPECT_NEAR(e.syz[k], stress(1, 2), 1e-9 * scale) << k;
+    EXPECT_NEAR(e.szx[k], stress(2, 0), 1e-9 * scale) << k;
+  }
 }
 
 // An elastic bar of 100 x 2 x 2 bricks (20 x 1 x 1 mm) in 1-D strain
