@@ -7,17 +7,17 @@
 # compute_seconds: the time spent in Solver::advance_to).
 #   scripts/bench_fem.sh [CASE ...]     default: bench_block bench_block_100k
 # Environment: THREADS (default "1 2"), REPEAT (runs of each, default 1),
-# AWJ_BIN_DIR (a folder holding fem_solver; default build/bin, built if needed).
+# FULL_INTEGRATION=1 (every brick fully integrated: the case with
+# 'full_integration { }' added to its fem block; the case column then ends
+# in +full), AWJ_BIN_DIR (a folder holding fem_solver; default build/bin,
+# built if needed).
 # Each line also gives the 1-minute load average just before the run: on a
 # shared machine a figure means little without it.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 if [[ -z ${AWJ_BIN_DIR:-} ]]; then
   export AWJ_BIN_DIR=$root/build/bin
-  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >"$root/build.log" 2>&1 ||
-    { cat "$root/build.log" >&2; exit 1; }
-  cmake --build "$root/build" -j"$(nproc 2>/dev/null || echo 2)" --target fem_solver >>"$root/build.log" 2>&1 ||
-    { grep -E "error|Error" "$root/build.log" | head -n 40 >&2; echo "bench_fem: build failed, see build.log" >&2; exit 1; }
+  "$root/scripts/setup.sh" fem_solver
 fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -31,6 +31,12 @@ for name in "${@:-bench_block bench_block_100k}"; do
     file=$c
     [[ -f $file ]] || file=$root/cases/$c.textproto
     [[ -f $file ]] || { echo "bench_fem: no case '$c'" >&2; exit 2; }
+    label=$c
+    if [[ ${FULL_INTEGRATION:-0} == 1 ]]; then
+      grep -q '^fem {$' "$file" || { echo "bench_fem: $file has no 'fem {' line to add full_integration to" >&2; exit 2; }
+      sed 's/^fem {$/fem {\n  full_integration { }/' "$file" >"$work/$c.full.textproto"
+      file=$work/$c.full.textproto label=$c+full
+    fi
     for threads in ${THREADS:-1 2}; do
       for ((r = 0; r < ${REPEAT:-1}; ++r)); do
         load=$(cut -d ' ' -f 1 /proc/loadavg)
@@ -43,7 +49,7 @@ for name in "${@:-bench_block bench_block_100k}"; do
         summary=$out/fem_solver_summary.json
         elements=$(number elements "$summary") steps=$(number steps "$summary")
         compute=$(number compute_seconds "$summary")
-        awk -v c="$c" -v t="$threads" -v l="$load" -v e="$elements" -v s="$steps" -v a="$start" -v b="$end" \
+        awk -v c="$label" -v t="$threads" -v l="$load" -v e="$elements" -v s="$steps" -v a="$start" -v b="$end" \
             -v k="$compute" 'BEGIN { w = b - a
           printf "%-18s %7d %5.2f %8d %6d %8.2f %10.2f %12.2f %12.2f\n", c, t, l, e, s, w, k, e * s / w / 1e6, e * s / k / 1e6 }'
       done
