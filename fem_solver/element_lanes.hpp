@@ -10,10 +10,13 @@
 // a Gauss point of eight elements); both compile it for several instruction
 // sets, so it is inlined (AWJ_LANE_INLINE).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "fem_solver/element_loop.hpp"
+#include "fem_solver/element_state.hpp"
+#include "fem_solver/erosion.hpp"
 #include "fem_solver/hex8_lanes.hpp"
 #include "fem_solver/johnson_cook.hpp"
 
@@ -166,6 +169,35 @@ AWJ_LANE_INLINE void gather_corners_lanes(const ElementLoopInput& in, const int 
       mid.y[a][l] = p.y[a][l] - 0.5 * dt * v.y[a][l];
       mid.z[a][l] = p.z[a][l] - 0.5 * dt * v.z[a][l];
     }
+}
+
+// Whether element e, lane l of the corners p at x^{n+1}, meets a failure
+// criterion (erosion.hpp): the MAT_003 failure strain, Johnson-Cook damage 1,
+// or the MAT_003 largest principal log strain. plastic_strain and damage are
+// the element's (0 where its model has none).
+AWJ_LANE_INLINE bool element_fails(const ElementLoopInput& in, int e, double plastic_strain, double damage,
+                                   const LaneVectors& p, int l) {
+  const bool plastic = in.plastic.enabled;
+  if (plastic && in.plastic.failure_strain > 0 && plastic_strain >= in.plastic.failure_strain) return true;
+  if (in.johnson_cook.enabled && damage >= 1.0) return true;
+  if (!(plastic && in.plastic.failure_principal_strain > 0)) return false;
+  HexVectors initial, current;
+  for (int a = 0; a < 8; ++a) {
+    const int n = in.elements[e][a];
+    initial.x[a] = in.x0[n], initial.y[a] = in.y0[n], initial.z[a] = in.z0[n];
+    current.x[a] = p.x[a][l], current.y[a] = p.y[a][l], current.z[a] = p.z[a][l];
+  }
+  return max_principal_log_strain(initial, current) >= in.plastic.failure_principal_strain;
+}
+
+// Element e leaves from this step on: flag 2 (Solver::process_erosion()
+// makes it 1), stress and force zero, counted in t.
+AWJ_LANE_INLINE void erode_element(int e, ElementState& st, double* force, ElementLoopTotals& t) {
+  st.eroded[e] = 2;
+  ++t.failed;
+  for (double* s : {st.sxx.data(), st.syy.data(), st.szz.data(), st.sxy.data(), st.syz.data(), st.szx.data()})
+    s[e] = 0.0;
+  std::fill_n(force + 24 * static_cast<std::size_t>(e), 24, 0.0);
 }
 
 // Cowper-Symonds (MAT_003): the yield stress is scaled by

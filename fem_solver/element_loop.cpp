@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fem_solver/erosion.hpp"
 #include "fem_solver/hex8_lanes.hpp"
 #include "fem_solver/johnson_cook.hpp"
 #include "fem_solver/parallel.hpp"
@@ -113,9 +112,6 @@ void element_batch(const ElementLoopInput& in, ElementState& st, double* force_o
   // Erosion (LS-DYNA MAT_003 FS; MXEPS as the largest principal log strain;
   // Johnson-Cook damage D >= 1): a failed element drops out from this step
   // on, force and stress zero.
-  bool fails[W] = {};
-  const double failure_strain = plastic ? in.plastic.failure_strain : 0.0;
-  const double failure_principal = plastic ? in.plastic.failure_principal_strain : 0.0;
   for (int l = 0; l < W; ++l) {
     if (!live[l]) continue;
     const int e = elem[l];
@@ -132,21 +128,9 @@ void element_batch(const ElementLoopInput& in, ElementState& st, double* force_o
       st.temperature[e] = jc.temperature[l];
       st.damage[e] = jc.damage[l];
     }
-    fails[l] = (failure_strain > 0 && plastic_strain[l] >= failure_strain) || (johnson_cook && jc.damage[l] >= 1.0);
-    if (!fails[l] && failure_principal > 0) {
-      HexVectors initial, current;
-      for (int a = 0; a < 8; ++a) {
-        const int n = in.elements[e][a];
-        initial.x[a] = in.x0[n], initial.y[a] = in.y0[n], initial.z[a] = in.z0[n];
-        current.x[a] = p.x[a][l], current.y[a] = p.y[a][l], current.z[a] = p.z[a][l];
-      }
-      fails[l] = max_principal_log_strain(initial, current) >= failure_principal;
-    }
-    if (fails[l]) {
-      st.eroded[e] = 2;  // new this step; Solver::process_erosion() makes it 1
-      ++t.failed;
-      for (int c = 0; c < 6; ++c) stress_of[c][e] = 0.0;
-      std::fill_n(force_out + 24 * static_cast<std::size_t>(e), 24, 0.0);
+    if (lanes::element_fails(in, e, plastic || johnson_cook ? plastic_strain[l] : 0.0,
+                             johnson_cook ? jc.damage[l] : 0.0, p, l)) {
+      lanes::erode_element(e, st, force_out, t);
       live[l] = false;
       continue;
     }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "fem_solver/erosion.hpp"
 #include "fem_solver/johnson_cook.hpp"
 #include "fem_solver/parallel.hpp"
 #include "fem_solver/element_lanes.hpp"
@@ -242,22 +241,8 @@ void selective_reduced_batch(const ElementLoopInput& in, const int* selected, in
     if (johnson_cook) st.temperature[e] = temperature, st.damage[e] = damage;
     if (plastic)
       for (int c = 0; c < 6; ++c) back_of[c][e] = b_mean[c];
-    bool fails = (plastic && in.plastic.failure_strain > 0 && strain >= in.plastic.failure_strain) ||
-                 (johnson_cook && damage >= 1.0);
-    if (!fails && plastic && in.plastic.failure_principal_strain > 0) {
-      HexVectors initial, current;
-      for (int a = 0; a < 8; ++a) {
-        const int n = in.elements[e][a];
-        initial.x[a] = in.x0[n], initial.y[a] = in.y0[n], initial.z[a] = in.z0[n];
-        current.x[a] = p.x[a][l], current.y[a] = p.y[a][l], current.z[a] = p.z[a][l];
-      }
-      fails = max_principal_log_strain(initial, current) >= in.plastic.failure_principal_strain;
-    }
-    if (fails) {
-      st.eroded[e] = 2;  // new this step; Solver::process_erosion() makes it 1
-      ++t.failed;
-      for (int c = 0; c < 6; ++c) stress_of[c][e] = 0.0;
-      std::fill_n(force + 24 * static_cast<std::size_t>(e), 24, 0.0);
+    if (lanes::element_fails(in, e, strain, damage, p, l)) {
+      lanes::erode_element(e, st, force, t);
       live[l] = false;
       continue;
     }
@@ -310,34 +295,16 @@ void selective_reduced_batch(const ElementLoopInput& in, const int* selected, in
 }  // namespace
 
 bool hex_point_gradients(const HexVectors& p, HexPointGradients& out) {
+  // The lane formula with the element in every lane: one formula for both.
+  LaneVectors corners;
+  for (int a = 0; a < 8; ++a)
+    for (int l = 0; l < W; ++l) corners.x[a][l] = p.x[a], corners.y[a][l] = p.y[a], corners.z[a][l] = p.z[a];
+  LanePointGradients g;
+  hex_point_gradients_lanes(corners, g);
   for (int q = 0; q < kGaussPoints; ++q) {
-    // J_ij = dx_i / dxi_j = sum_a x_a,i dN_a/dxi_j.
-    double J[3][3] = {};
-    for (int a = 0; a < 8; ++a) {
-      const double* d = kNatural.d[q][a];
-      const double x[3] = {p.x[a], p.y[a], p.z[a]};
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) J[i][j] += x[i] * d[j];
-    }
-    const double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
-                       J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-                       J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
-    if (!(det > 0)) return false;
-    // grad N_a = J^{-T} dN_a/dxi; inv = adj(J) / det.
-    const double inv[3][3] = {{(J[1][1] * J[2][2] - J[1][2] * J[2][1]) / det, (J[0][2] * J[2][1] - J[0][1] * J[2][2]) / det,
-                               (J[0][1] * J[1][2] - J[0][2] * J[1][1]) / det},
-                              {(J[1][2] * J[2][0] - J[1][0] * J[2][2]) / det, (J[0][0] * J[2][2] - J[0][2] * J[2][0]) / det,
-                               (J[0][2] * J[1][0] - J[0][0] * J[1][2]) / det},
-                              {(J[1][0] * J[2][1] - J[1][1] * J[2][0]) / det, (J[0][1] * J[2][0] - J[0][0] * J[2][1]) / det,
-                               (J[0][0] * J[1][1] - J[0][1] * J[1][0]) / det}};
-    for (int a = 0; a < 8; ++a) {
-      const double* d = kNatural.d[q][a];
-      // dN_a/dx_i = sum_j (J^{-1})_ji dN_a/dxi_j.
-      out.nx[q][a] = inv[0][0] * d[0] + inv[1][0] * d[1] + inv[2][0] * d[2];
-      out.ny[q][a] = inv[0][1] * d[0] + inv[1][1] * d[1] + inv[2][1] * d[2];
-      out.nz[q][a] = inv[0][2] * d[0] + inv[1][2] * d[1] + inv[2][2] * d[2];
-    }
-    out.det[q] = det;
+    if (!(g.det[q][0] > 0)) return false;
+    out.det[q] = g.det[q][0];
+    for (int a = 0; a < 8; ++a) out.nx[q][a] = g.nx[q][a][0], out.ny[q][a] = g.ny[q][a][0], out.nz[q][a] = g.nz[q][a][0];
   }
   return true;
 }
