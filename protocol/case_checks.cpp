@@ -9,17 +9,24 @@ namespace awj::protocol {
 
 // What a coupled jet needs that the SPH part alone does not: artificial
 // viscosity of at least 0.1. Below it, the water's first layer on the
-// penalty contact is left undamped and the steady force on jet_on_plate is
-// 5.4 % over rho A v^2 at alpha = 0.01 (4.3 % at 0.1; docs/stability.md).
+// contact is left undamped and disordered, and the steady force on
+// jet_on_plate is 7.4 % over rho A v^2 at alpha = 0.01. Particle shifting
+// (at least 1) with the surface support keeps it ordered: alpha 0.05 is then
+// allowed (docs/stability.md).
 void check_coupled_jet(const Checker& k, const Scope& top) {
+  const cases::Case& c = *dynamic_cast<const cases::Case*>(top.msg);
   Scope sph = k.child(top, "sph", false);
   Scope numerics = k.child(sph, "numerics", false);
-  const double alpha = numerics.msg->GetReflection()->GetDouble(*numerics.msg, k.field(numerics, "alpha"));
-  if (alpha < kMinCoupledAlpha) {
+  const double alpha = c.sph().numerics().alpha();
+  const bool ordered = c.coupling().contact().surface_support() && c.sph().numerics().shifting() >= kMinShiftingForLowAlpha;
+  const double floor = ordered ? kMinCoupledAlphaShifted : kMinCoupledAlpha;
+  if (alpha < floor) {
     k.fail(k.has(numerics, "alpha") ? k.line_of(numerics, "alpha") : numerics.line, k.dotted(numerics, "alpha"),
            show(alpha),
-           "out of range for a jet on a target: it must be at least 0.1; below, the water's first layer on the "
-           "contact is left undamped and the steady force is 5.4 % too high at 0.01 (docs/stability.md)");
+           "out of range for a jet on a target: it must be at least " + show(floor) +
+               (ordered ? "" : " (0.05 with coupling.contact.surface_support and sph.numerics.shifting >= 1)") +
+               "; below, the water's first layer on the contact is left undamped and the steady force is 3.5 to "
+               "7.4 % too high at 0.01 (docs/stability.md)");
   }
 }
 

@@ -128,8 +128,13 @@ inline constexpr double kMinStepFraction = 0.01;
 // The largest SPH CFL number whose coupled runs keep their energy
 // (case_checks_sph.cpp, docs/stability.md).
 inline constexpr double kMaxSphCfl = 0.5;
-// The smallest artificial viscosity of a coupled jet (case_checks.cpp).
+// The smallest artificial viscosity of a coupled jet (case_checks.cpp), and
+// with the surface support and particle shifting of at least
+// kMinShiftingForLowAlpha: there jet_on_plate's steady force was +1.6 % at
+// alpha 0.05 and +3.5 % at 0.01 (shifting 5; docs/stability.md).
 inline constexpr double kMinCoupledAlpha = 0.1;
+inline constexpr double kMinCoupledAlphaShifted = 0.05;
+inline constexpr double kMinShiftingForLowAlpha = 1.0;
 // The fewest particles across a jet with the surface support (case_checks.cpp):
 // jet_on_plate's steady force was +5.5 % at 5 across, +4.3 % at 6, +2.4 % at
 // 8 and +0.9 % at 10 (docs/stability.md).

@@ -6,6 +6,7 @@ add_library(sph_physics STATIC
   near_list.cpp
   fluid_dynamics.cpp
   fluid_pair_terms.cpp
+  particle_shifting.cpp
   surface_mirror.cpp
   grain_forces.cpp
   time_step.cpp

@@ -13,8 +13,6 @@
 #include "sph_solver/near_list.hpp"
 
 namespace awj::sph {
-namespace {
-
 // The farthest a pair can interact is support x the largest h: pairs beyond are skipped early.
 double largest_smoothing_length(const double* h, std::ptrdiff_t count) {
   double h_max = 0.0;
@@ -29,9 +27,6 @@ double smallest_smoothing_length(const double* h, std::ptrdiff_t count) {
   for (std::ptrdiff_t i = 0; i < count; ++i) h_min = std::min(h_min, h[i]);
   return h_min;
 }
-
-
-}  // namespace
 
 void update_pressure_and_sound_speed(Particles& particles, const std::vector<MaterialEos>& eos) {
   const auto count = static_cast<std::ptrdiff_t>(particles.size());

@@ -15,6 +15,10 @@
 
 namespace awj::sph {
 
+/// The largest and smallest h of `count` particles (the pair loops' reach).
+double largest_smoothing_length(const double* h, std::ptrdiff_t count);
+double smallest_smoothing_length(const double* h, std::ptrdiff_t count);
+
 /// Sets p and c of every particle from its rho and e, with the EOS of its
 /// material (eos[material]).
 void update_pressure_and_sound_speed(Particles& particles, const std::vector<MaterialEos>& eos);
@@ -149,6 +153,20 @@ class FluidDynamics {
   const std::vector<double>& xsph_dvy() const { return xsph_dvy_; }
   const std::vector<double>& xsph_dvz() const { return xsph_dvz_; }
 
+  /// Fills shift_{x,y,z}() with the particle shift of a step dt
+  /// (particle_shifting.cpp; zero when numerics.shifting = 0), from the
+  /// positions the grid was built on, the walls' dummy particles (may be
+  /// null) and the coupled surface's planes; same grid requirement as above.
+  void compute_particle_shift(const Particles& particles, const NeighbourGrid& grid, const WallParticles* walls,
+                              const NeighbourGrid* wall_grid, const SurfacePlanes& planes, double dt);
+  const std::vector<double>& shift_x() const { return shift_x_; }
+  const std::vector<double>& shift_y() const { return shift_y_; }
+  const std::vector<double>& shift_z() const { return shift_z_; }
+  /// The concentration C below which a particle is on the free surface and
+  /// not shifted, and below which it is shifted only tangentially; the
+  /// largest shift of one step, of h (particle_shifting.cpp).
+  static constexpr double kShiftFreeSurface = 0.8, kShiftInterior = 0.95, kMaxShiftPerStep = 0.05;
+
  private:
   template <class KernelT>
   void compute_rates_with(Particles& particles, const NeighbourGrid& grid, const WallParticles* walls,
@@ -162,12 +180,16 @@ class FluidDynamics {
   template <class KernelT>
   void compute_grain_forces_with(Particles& particles, const NeighbourGrid& grid);
   template <class KernelT>
+  void compute_particle_shift_with(const Particles& particles, const NeighbourGrid& grid, const WallParticles* walls,
+                                   const NeighbourGrid* wall_grid, const SurfacePlanes& planes, double dt);
+  template <class KernelT>
   void compute_surface_mirror_with(const Particles& particles, const NeighbourGrid& grid, SurfacePlanes& planes);
 
   Numerics numerics_;
   std::vector<double> c0_;
   std::vector<double> slope_;  // per material
   std::vector<double> xsph_dvx_, xsph_dvy_, xsph_dvz_;
+  std::vector<double> shift_x_, shift_y_, shift_z_;
   std::vector<double> max_abs_mu_;
   std::vector<double> wall_force_;     // 3 per wall
   std::vector<double> wall_power_;     // 1 per wall

@@ -236,27 +236,36 @@ void Solver::update_smoothing_length(double half_dt) {
 void Solver::drift(double dt) {
   Particles& q = particles_;
   const auto count = static_cast<std::ptrdiff_t>(q.size());
-  if (config_.numerics.xsph > 0.0) {
-    // XSPH (Monaghan 1989): move with v + dv_xsph from v^{n+1/2} at x^n; the
-    // grid is still that of x^n (built by the last recompute_rates). v itself,
-    // and so the momentum, is untouched.
-    dynamics_.compute_xsph_correction(q, grid_);
-    const double* dvx = dynamics_.xsph_dvx().data();
-    const double* dvy = dynamics_.xsph_dvy().data();
-    const double* dvz = dynamics_.xsph_dvz().data();
+  // Both corrections are taken on the grid of x^n (built by the last
+  // recompute_rates), before any particle moves.
+  const bool xsph = config_.numerics.xsph > 0.0, shifting = config_.numerics.shifting > 0.0;
+  if (xsph) dynamics_.compute_xsph_correction(q, grid_);
+  if (shifting)
+    dynamics_.compute_particle_shift(q, grid_, walls_.size() > 0 ? &walls_ : nullptr,
+                                     walls_.size() > 0 ? &wall_grid_ : nullptr, planes_, dt);
+  if (!xsph && !shifting) {
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
-      q.x[i] += dt * (q.vx[i] + dvx[i]);
-      q.y[i] += dt * (q.vy[i] + dvy[i]);
-      q.z[i] += dt * (q.vz[i] + dvz[i]);
+      q.x[i] += dt * q.vx[i];
+      q.y[i] += dt * q.vy[i];
+      q.z[i] += dt * q.vz[i];
     }
     return;
   }
+  // XSPH (Monaghan 1989): move with v + dv_xsph from v^{n+1/2} at x^n;
+  // shifting adds its displacement. v itself, and so the momentum, is
+  // untouched.
+  const double* dvx = xsph ? dynamics_.xsph_dvx().data() : nullptr;
+  const double* dvy = xsph ? dynamics_.xsph_dvy().data() : nullptr;
+  const double* dvz = xsph ? dynamics_.xsph_dvz().data() : nullptr;
+  const double* sx = shifting ? dynamics_.shift_x().data() : nullptr;
+  const double* sy = shifting ? dynamics_.shift_y().data() : nullptr;
+  const double* sz = shifting ? dynamics_.shift_z().data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
-    q.x[i] += dt * q.vx[i];
-    q.y[i] += dt * q.vy[i];
-    q.z[i] += dt * q.vz[i];
+    q.x[i] += dt * (q.vx[i] + (dvx ? dvx[i] : 0.0)) + (sx ? sx[i] : 0.0);
+    q.y[i] += dt * (q.vy[i] + (dvy ? dvy[i] : 0.0)) + (sy ? sy[i] : 0.0);
+    q.z[i] += dt * (q.vz[i] + (dvz ? dvz[i] : 0.0)) + (sz ? sz[i] : 0.0);
   }
 }
 

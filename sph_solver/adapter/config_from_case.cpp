@@ -48,6 +48,7 @@ Numerics numerics_from_case(const cases::SphNumerics& n) {
   k.scheme = n.scheme() == cases::SphNumerics::RIEMANN ? Numerics::Scheme::Riemann : Numerics::Scheme::ArtificialViscosity;
   k.delta = n.density_diffusion();
   k.xsph = n.xsph();
+  k.shifting = n.shifting();
   switch (n.smoothing_length()) {
     case cases::SphNumerics::DENSITY: k.smoothing_length = Numerics::SmoothingLength::Density; break;
     case cases::SphNumerics::RATE: k.smoothing_length = Numerics::SmoothingLength::Rate; break;

@@ -57,7 +57,7 @@ TEST(SphCase, DefaultsAreTheDocumentedOnes) {
 
 TEST(SphCase, ACoupledJetBelowTheArtificialViscosityItNeedsIsRefused) {
   // SPH alone may run at alpha 0.01 (the dam-break benchmark does); on a
-  // target the steady force is then 5.4 % too high (docs/stability.md).
+  // target the steady force is then 7.4 % too high (docs/stability.md).
   const std::string sph_alone = replace(kValid, "numerics { smoothing_length: DENSITY }",
                                         "numerics { smoothing_length: DENSITY alpha: 0.01 }");
   EXPECT_NO_THROW(parse_case(sph_alone, "sph_alone"));
@@ -65,6 +65,29 @@ TEST(SphCase, ACoupledJetBelowTheArtificialViscosityItNeedsIsRefused) {
       sph_alone + "fem { mesh { x { min: -1e-3 max: 1e-3 cells: 2 } y { min: -1e-3 max: 1e-3 cells: 2 } "
                   "z { min: -1e-3 max: 0 cells: 1 } } }\n";
   expect_refused(with_target, "6:", "sph.numerics.alpha = 0.01: out of range for a jet on a target: it must be at least 0.1");
+}
+
+// With the surface support and particle shifting the water on the contact
+// stays ordered, and alpha 0.05 kept jet_on_plate's steady force at +1.6 %
+// (docs/stability.md); without either the floor stays 0.1.
+TEST(SphCase, ShiftingWithTheSurfaceSupportLowersTheCoupledViscosityFloorToFiveHundredths) {
+  const std::string coupled = R"(title: "t"
+end_time: 1e-6
+sph {
+  numerics { alpha: 0.05 shifting: 2 }
+  jet { tip { x: 0 y: 0 z: 1e-3 } direction { x: 0 y: 0 z: -1 } diameter: 1e-3 length: 2e-3 speed: 300 spacing: 1e-4 }
+}
+fem { mesh { x { min: -1e-3 max: 1e-3 cells: 2 } y { min: -1e-3 max: 1e-3 cells: 2 } z { min: -1e-3 max: 0 cells: 1 } } }
+coupling { contact { surface_support: true } }
+)";
+  EXPECT_NO_THROW(parse_case(coupled, "coupled"));
+  expect_refused(replace(coupled, "alpha: 0.05", "alpha: 0.04"), "4:",
+                 "sph.numerics.alpha = 0.04: out of range for a jet on a target: it must be at least 0.05;");
+  expect_refused(replace(coupled, "surface_support: true", "surface_support: false"), "4:",
+                 "sph.numerics.alpha = 0.05: out of range for a jet on a target: it must be at least 0.1 (0.05 with "
+                 "coupling.contact.surface_support and sph.numerics.shifting >= 1)");
+  expect_refused(replace(coupled, "shifting: 2", "shifting: 0.5"), "4:", "it must be at least 0.1 (0.05 with");
+  expect_refused(replace(coupled, "shifting: 2", "shifting: 7"), "4:", "sph.numerics.shifting = 7: out of range");
 }
 
 TEST(SphCase, TheSurfaceSupportOnACoarseJetIsRefusedNamingTheSpacingThatWouldDo) {

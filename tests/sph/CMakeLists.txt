@@ -20,6 +20,7 @@ add_executable(sph_tests
   impact_record_test.cpp
   riemann_test.cpp
   grain_forces_test.cpp
+  particle_shifting_test.cpp
 )
 target_link_libraries(sph_tests PRIVATE sph_physics GTest::gtest_main)
 

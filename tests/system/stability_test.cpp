@@ -142,20 +142,23 @@ TEST(Stability, AJetAt1000MetresPerSecondAndWindowsOf16StepsStaysOutOfThePlate) 
   EXPECT_NEAR(f.force, f.expected, kTolerance * f.expected);
 }
 
-// Low artificial viscosity at the contact (alpha = 0.1, no beta term, with
-// delta-SPH density diffusion, as DualSPHysics runs its jets). With the
-// penalty contact alone the sheet leaves the plate rising at 13 m/s, 4 % of
-// the jet's speed: the water's first layer, half a kernel short of support,
-// goes into tension and is bounced off the springs (docs/stability.md). With
-// the surface support (the fluid mirrored across the plate's tangent planes)
-// and the water taking no tension (it cavitates; pressure cutoff 0, as
-// cases/jet_on_wall) the sheet leaves flat and the steady force is the
-// momentum flux. Tolerance 3 % (issue bound).
-TEST(Stability, JetOnPlateAtLowArtificialViscosityWithSurfaceSupportGivesTheMomentumFlux) {
-  constexpr double kTolerance = 0.03;
+// Low dissipation at the contact: alpha = 0.05, no beta term, delta-SPH
+// density diffusion 0.1 (as DualSPHysics runs its jets), the surface support
+// (the fluid mirrored across the plate's tangent planes), the water taking no
+// tension (it cavitates; pressure cutoff 0, as cases/jet_on_wall) and
+// particle shifting at Skillen et al.'s A = 2, which keeps the thin sheet
+// ordered where the viscosity no longer does. An inviscid jet turns on a
+// plate without heating (Bernoulli) and leaves along it: the steady force is
+// rho A v^2 and the jet's internal energy gain is at most 10 % of the kinetic
+// energy it brought, over the steady phase and over the run (issue bounds:
+// 3 % and 10 %). At alpha 1, beta 2 the heat is about 80 %; at 0.1 without shifting 14.8 %;
+// at 0.01 without it the sheet lifts off and the force is 7.4 % high
+// (docs/cases.md, "jet_on_plate").
+TEST(Stability, AtLowViscosityWithShiftingTheJetOnThePlateKeepsItsEnergyAndGivesTheMomentumFlux) {
+  constexpr double kForceTolerance = 0.03, kMaxHeat = 0.10;
   const std::string out = fresh_out_dir("stability_alpha");
   const std::string case_file = jet_on_plate_with(
-      out, {{"alpha: 1.0 beta: 2.0", "alpha: 0.1 beta: 0 density_diffusion: 0.1"},
+      out, {{"alpha: 1.0 beta: 2.0", "alpha: 0.05 beta: 0 density_diffusion: 0.1 shifting: 2"},
             {"contact { penalty_scale: 0.1 }", "contact { penalty_scale: 0.1 surface_support: true }"},
             {"  numerics {", "  water { pressure_cutoff: 0 }\n  numerics {"}},
       "32e-6");
@@ -167,7 +170,30 @@ TEST(Stability, JetOnPlateAtLowArtificialViscosityWithSurfaceSupportGivesTheMome
   for (const double n : history["support_planes"]) planes = std::max(planes, n);
   EXPECT_GT(planes, 0.0) << "the coupler sent no surface planes";
   const SteadyForce f = steady_force(case_file, out);
-  EXPECT_NEAR(f.force, f.expected, kTolerance * f.expected);
+  EXPECT_NEAR(f.force, f.expected, kForceTolerance * f.expected);
+
+  // The kinetic energy the jet brings per second, 1/2 rho A v^3, from the
+  // moment its tip arrives until the column has gone in.
+  const cases::Case c = protocol::load_case(case_file);
+  const auto& jet = c.sph().jet(0);
+  const double rho = c.sph().water().eos().rho0(), d = jet.diameter(), v = jet.speed(), len = jet.length();
+  const double flux = 0.5 * rho * M_PI * d * d / 4 * v * v * v;
+  const double t_hit = (jet.tip().z() - jet.spacing() / 2) / v;
+  const double t0 = t_hit + 4 * d / v, t1 = t_hit + len / v - 2 * d / v;
+  const std::vector<double>& time = history["time"];
+  const std::vector<double>& heat = history["jet_internal_energy"];
+  auto at = [&](double t) {
+    std::size_t k = 0;
+    while (k + 1 < time.size() && time[k + 1] <= t) ++k;
+    return heat[k];
+  };
+  const double steady = (at(t1) - at(t0)) / (flux * (t1 - t0));
+  const double brought = flux * std::min(time.back() - t_hit, len / v);
+  const double whole = heat.back() / brought;
+  std::printf("jet heat: %.2f %% of the kinetic energy brought in the steady phase, %.2f %% over the run\n",
+              100 * steady, 100 * whole);
+  EXPECT_LE(steady, kMaxHeat);
+  EXPECT_LE(whole, kMaxHeat);
 }
 
 }  // namespace
