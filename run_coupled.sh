@@ -50,7 +50,9 @@ if [[ -z $bin ]]; then
                  -newer "$oldest" -print -quit)
     [[ -n $newer ]] && stale=1
   fi
-  if [[ -n $stale ]]; then "$root/scripts/setup.sh" "${programs[@]}" || exit 1; fi
+  # make relinks only the programs a change reaches; the others, now known
+  # to be up to date, are touched so that the next check finds none stale.
+  if [[ -n $stale ]]; then "$root/scripts/setup.sh" "${programs[@]}" || exit 1; touch "${programs[@]/#/$bin/}"; fi
 fi
 
 kind=$("$bin/coupler" --case "$case_file" --check) || exit 2
