@@ -96,4 +96,22 @@ std::vector<double> crater_profile(const Nodes& nodes, const std::vector<std::ar
   return depth;
 }
 
+double crater_volume(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
+                     const PenetrationProbe& probe, double through_depth) {
+  const int cells = kCraterCells;
+  const double cell = 2.0 * probe.half_width / cells;
+  const Vec along = probe.direction.cross(probe.across);
+  double sum = 0.0;
+#pragma omp parallel for reduction(+ : sum) schedule(dynamic, 1)
+  for (int i = 0; i < cells; ++i) {
+    const double u = -probe.half_width + (i + 0.5) * cell;
+    for (int j = 0; j < cells; ++j) {
+      const double v = -probe.half_width + (j + 0.5) * cell;
+      const Vec entry = probe.entry + u * probe.across + v * along;
+      sum += std::max(depth_along_line(nodes, exterior_faces, entry, probe.direction, through_depth), 0.0);
+    }
+  }
+  return sum * cell * cell;
+}
+
 }  // namespace awj::fem

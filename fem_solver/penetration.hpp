@@ -60,4 +60,16 @@ void crater_profile(const Nodes& nodes, const std::vector<std::array<int, 4>>& e
 std::vector<double> crater_profile(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
                                    const PenetrationProbe& probe, double through_depth);
 
+// The crater's volume below the original plane, as a profilometer measures
+// it: the integral of max(depth, 0) over the square of side 2 half_width
+// about the entry in that plane (axes `across` and direction x across),
+// by the midpoint rule on kCraterCells^2 cells (whatever probe.points),
+// depth_along_line at each cell centre. Eroded and displaced material count alike: a crater of
+// plastic flow with no element eroded has a volume, and material piled up
+// above the plane counts nothing. Unlike the eroded volume, it does not jump
+// by an element's volume when one erodes.
+inline constexpr int kCraterCells = 81;
+double crater_volume(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
+                     const PenetrationProbe& probe, double through_depth);
+
 }  // namespace awj::fem

@@ -36,7 +36,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 QUANTITIES = (("penetration_depth", "depth_mm", 1e3), ("eroded_volume", "eroded_volume_mm3", 1e9),
-              ("plastic_work", "plastic_work_J", 1.0))
+              ("crater_volume", "crater_volume_mm3", 1e9), ("plastic_work", "plastic_work_J", 1.0))
 AXIS_LINE = re.compile(r"^(\s*[xyz]\s*\{.*\bcells:\s*)(\d+)(.*)$")
 
 

@@ -300,6 +300,7 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
       // depth_ is that of the last history row, at the final time.
       r.set("penetration_depth", depth_);
       r.set("penetration_depth_max", depth_max_);
+      r.set("crater_volume", crater_volume(solver_->nodes(), solver_->surface_faces(), *probe_, through_depth_));
     }
     std::vector<double> impulses;
     for (std::size_t w = 0; w < peak_wall_force_.size(); ++w) impulses.push_back(solver_->wall_impulse_normal(int(w)));

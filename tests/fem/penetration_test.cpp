@@ -127,3 +127,49 @@ TEST(PenetrationDepth, TiltedDirectionMeasuresAlongItFromTheEntryPlane) {
 
 }  // namespace
 }  // namespace awj::fem
+
+namespace awj::fem {
+namespace {
+
+// The crater volume over the whole 4 x 4 mm top (probe square of half width
+// 2 mm about its centre, kCraterCells^2 cells).
+double crater(const Target& b) {
+  PenetrationProbe probe;
+  probe.entry = {2 * kH, 2 * kH, kTop};
+  probe.half_width = 2 * kH;
+  probe.points = 41;
+  return crater_volume(b.nodes, b.faces(), probe, through_depth(b.nodes, probe.entry, kDown));
+}
+
+TEST(CraterVolume, AFlatTopHasNoneAndARaisedOneNone) {
+  Target b = flat_box();
+  EXPECT_EQ(crater(b), 0.0);
+  for (int j = 0; j <= kNy; ++j)
+    for (int i = 0; i <= kNx; ++i) b.nodes.z[node(i, j, kNz)] += 0.2 * kH;  // piled up
+  EXPECT_EQ(crater(b), 0.0);
+}
+
+TEST(CraterVolume, ATopPushedDownUniformlyIsItsAreaTimesTheDrop) {
+  // Exact: the depth is the drop on every line; tolerance round-off.
+  Target b = flat_box();
+  const double drop = 0.1 * kH;
+  for (int j = 0; j <= kNy; ++j)
+    for (int i = 0; i <= kNx; ++i) b.nodes.z[node(i, j, kNz)] -= drop;
+  const double expected = (kNx * kH) * (kNy * kH) * drop;
+  EXPECT_NEAR(crater(b), expected, 1e-12 * expected);
+}
+
+TEST(CraterVolume, AnErodedPitIsItsVolumeWithinTheHalfCellBandOfItsRim) {
+  // Four top elements eroded: a 2 x 2 x 1 mm pit. The midpoint rule counts a
+  // cell whole or not at all by its centre, so the error is at most the band
+  // of half a cell along the rim: perimeter x cell / 2 x depth.
+  Target b = flat_box();
+  for (int j = 1; j <= 2; ++j)
+    for (int i = 1; i <= 2; ++i) b.eroded[element(i, j, kNz - 1)] = 1;
+  const double expected = 2 * kH * 2 * kH * kH;
+  const double cell = 4 * kH / kCraterCells;
+  EXPECT_NEAR(crater(b), expected, 8 * kH * cell / 2 * kH);
+}
+
+}  // namespace
+}  // namespace awj::fem
