@@ -1,22 +1,28 @@
 #!/usr/bin/env bash
 # Runs a case: the coupler and the solvers it needs, on this machine.
-#   ./run_coupled.sh [CASE] [--out DIR] [--bind ENDPOINT]
+#   ./run_coupled.sh [CASE] [--out DIR] [--bind ENDPOINT] [--only LIST]
 # CASE is a file (cases/awjm_100MPa.textproto) or a name in cases/ (awjm_100MPa);
-# default awjm_100MPa. Output goes to DIR (default out/<case name>).
-# --bind overrides the case's coupling.endpoint, e.g. tcp://0.0.0.0:5555 so that
-# a solver started by hand elsewhere (sph_solver --connect tcp://HOST:5555) can join;
-# --only coupler,fem_solver starts only those here and waits for the others.
-# Exit code: 0 done, 2 case refused, 1 any other failure or an interrupt.
+# default awjm_100MPa.
+#   --out DIR          output folder; default out/<case name>
+#   --bind ENDPOINT    overrides the case's coupling.endpoint, e.g. tcp://0.0.0.0:5555, so
+#                      that a solver started by hand elsewhere
+#                      (sph_solver --connect tcp://HOST:5555) can join
+#   --only LIST        starts only these here (e.g. coupler,fem_solver) and waits for the others
+#   -h, --help         this help
+# Threads: SPH_THREADS, FEM_THREADS, COUPLER_THREADS override the defaults.
+# Exit code: 0 done, 2 case or command line refused, 1 any other failure or an interrupt.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
 case_arg="awjm_100MPa" out="" endpoint="" only=""
+# An option's value, or exit 2 saying what it needs.
+need() { [[ -n ${2:-} ]] || { echo "run_coupled.sh: $1 needs $3 (see --help)" >&2; exit 2; }; }
 while (($#)); do
   case "$1" in
-    --out) out=${2:?--out needs a directory}; shift 2 ;;
-    --bind) endpoint=${2:?--bind needs an endpoint}; shift 2 ;;
-    --only) only=${2:?--only needs a list}; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --out) need "$1" "${2:-}" "a directory"; out=$2; shift 2 ;;
+    --bind) need "$1" "${2:-}" "an endpoint"; endpoint=$2; shift 2 ;;
+    --only) need "$1" "${2:-}" "a list of programs"; only=$2; shift 2 ;;
+    -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;;
     -*) echo "run_coupled.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) case_arg=$1; shift ;;
   esac

@@ -41,11 +41,20 @@ int run_alone(Participant& p, const cases::Case& c) {
 int solver_main(int argc, char** argv, const std::string& program, const ParticipantFactory& make) {
   CommandLine cl(argc, argv, program,
                  "(--connect ENDPOINT | --case FILE) [--out DIR] [--name NAME] [--join-timeout S]",
-                 {"--connect", "--case", "--out", "--name", "--join-timeout"}, {});
-  if (!cl.ok()) return kExitBadInput;
+                 "Joins a coupler as its " + std::string(program == "sph_solver" ? "particles" : "surface") +
+                     " participant (the case comes from the coupler), or runs a case that has only its part\n"
+                     "alone. ./run_coupled.sh starts it with the coupler (docs/protocol.md).",
+                 {{"--connect", "ENDPOINT", "the coupler's endpoint, e.g. tcp://127.0.0.1:5555 (coupled)"},
+                  {"--case", "FILE", "a case with only this solver's part, run without a coupler (alone)"},
+                  {"--out", "DIR", "output folder (log, history, snapshots, summary); default ."},
+                  {"--name", "NAME", "the participant's name in Hello, unique in the run; default " + program},
+                  {"--join-timeout", "S", "seconds to wait for the coupler's answer to Hello, in [" +
+                                              std::to_string(static_cast<int>(kMinTimeout)) + ", " +
+                                              std::to_string(static_cast<int>(kMaxTimeout)) + "]; default 30"}});
+  if (!cl.ok()) return cl.exit_code();
   if (cl.has("--connect") == cl.has("--case")) {
-    std::cerr << program << ": give exactly one of --connect ENDPOINT (coupled) or --case FILE (alone)\n";
-    return kExitBadInput;
+    cl.refuse("give exactly one of --connect ENDPOINT (coupled) or --case FILE (alone)");
+    return cl.exit_code();
   }
   const std::string out = cl.value("--out", ".");
   std::filesystem::create_directories(out);

@@ -9,10 +9,17 @@
 
 int main(int argc, char** argv) {
   using namespace awj;
-  protocol::CommandLine cl(argc, argv, "coupler",
-                           "--case FILE [--bind ENDPOINT] [--out DIR] [--check] [--quiet]",
-                           {"--case", "--bind", "--out"}, {"--check", "--quiet"});
-  if (!cl.ok()) return protocol::kExitBadInput;
+  protocol::CommandLine cl(
+      argc, argv, "coupler", "--case FILE [--bind ENDPOINT] [--out DIR] [--check] [--quiet]",
+      "Runs the coupling of a case's participants over ZeroMQ: waits for them to join, then exchanges\n"
+      "their interface states and forces window by window (docs/protocol.md). ./run_coupled.sh starts it\n"
+      "with the solvers.",
+      {{"--case", "FILE", "the case (textproto, docs/cases.md); required", true},
+       {"--bind", "ENDPOINT", "where to listen, e.g. tcp://0.0.0.0:5555; default the case's coupling.endpoint"},
+       {"--out", "DIR", "output folder (coupler.log, coupler_history.csv, coupler_summary.json); default ."},
+       {"--check", "", "check the case and print what it runs (coupled, sph or fem), then exit: 0 accepted, 2 refused"},
+       {"--quiet", "", "no progress line on stderr"}});
+  if (!cl.ok()) return cl.exit_code();
   cases::Case c;
   try {
     c = protocol::load_case(cl.value("--case"));

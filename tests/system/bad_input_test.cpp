@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "run_support.hpp"
 
@@ -145,6 +146,41 @@ TEST(BadInput, UnknownOptionIsRefusedWithTheUsage) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("unknown argument '--cse'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("usage: coupler --case FILE"), std::string::npos) << r.output;
+}
+
+// Every program explains itself: --help lists every option on stdout and
+// exits 0 (the options each program's main declares); with no argument the
+// coupler says what it misses instead of "cannot open the case file ''".
+TEST(BadInput, EveryProgramsHelpListsItsOptionsAndExitsZero) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> programs{
+      {"coupler", {"--case FILE", "--bind ENDPOINT", "--out DIR", "--check", "--quiet", "--help"}},
+      {"sph_solver", {"--connect ENDPOINT", "--case FILE", "--out DIR", "--name NAME", "--join-timeout S", "--help"}},
+      {"fem_solver", {"--connect ENDPOINT", "--case FILE", "--out DIR", "--name NAME", "--join-timeout S", "--help"}}};
+  for (const auto& [program, options] : programs) {
+    const Result r = run(std::string("'") + AWJ_BIN_DIR + "/" + program + "' --help");
+    EXPECT_EQ(r.exit_code, 0) << program << "\n" << r.output;
+    EXPECT_NE(r.output.find("usage: " + program), std::string::npos) << r.output;
+    for (const std::string& o : options) EXPECT_NE(r.output.find(o), std::string::npos) << o << "\n" << r.output;
+  }
+  const Result bare = run(std::string("'") + AWJ_BIN_DIR + "/coupler'");
+  EXPECT_EQ(bare.exit_code, 2) << bare.output;
+  EXPECT_NE(bare.output.find("coupler: missing --case FILE"), std::string::npos) << bare.output;
+}
+
+// run_coupled.sh: --help prints its own documentation (every option, --only
+// included, and no line of its code); an option without its value exits 2.
+TEST(BadInput, RunCoupledHelpListsItsOptionsAndAMissingValueExitsTwo) {
+  const std::string script = source_path("run_coupled.sh");
+  const Result help = run(script + " --help");
+  EXPECT_EQ(help.exit_code, 0) << help.output;
+  for (const char* o : {"--out DIR", "--bind ENDPOINT", "--only", "Exit code"})
+    EXPECT_NE(help.output.find(o), std::string::npos) << o << "\n" << help.output;
+  EXPECT_EQ(help.output.find("set -uo"), std::string::npos) << help.output;
+  for (const char* o : {"--out", "--bind", "--only"}) {
+    const Result r = run(script + " " + o);
+    EXPECT_EQ(r.exit_code, 2) << o << "\n" << r.output;
+    EXPECT_NE(r.output.find(std::string(o) + " needs"), std::string::npos) << r.output;
+  }
 }
 
 TEST(BadInput, SolverGivenAMalformedEndpointExitsWithCode2NamingIt) {
