@@ -11,6 +11,7 @@ WindowChoice choose_window(const WindowPolicy& policy, const WindowInputs& in) {
   assert(in.time_left > 0);
   const auto [lo, hi] = std::minmax_element(in.stable_steps.begin(), in.stable_steps.end());
   WindowChoice c{policy.scale * (policy.largest_base ? *hi : *lo), 0.0, "stable step"};
+  if (kMaxSubcycles * *lo < c.window) c = {kMaxSubcycles * *lo, 0.0, "sub-cycling"};
   if (in.approach_time > 0) {
     const double approach = policy.approach_fraction * in.approach_time;
     if (approach < c.window) c = {approach, 0.0, "contact approach"};

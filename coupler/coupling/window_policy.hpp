@@ -14,6 +14,11 @@
 //    nodal step with the contact stiffness included), for the springs in
 //    contact and for the stiffness a particle will need when it arrives
 //    (PenaltyContact::time_scales).
+// However the base is chosen, no participant sub-cycles more than
+// kMaxSubcycles of the smallest stable step in one window: a participant
+// without a stable step of its own (a rigid body) reports a large one, and a
+// window of the whole run would leave the other computing for minutes
+// between two messages, past every silence timeout.
 // The end is planned as the FEM solver plans its steps: when less than two
 // windows are left, the rest is split evenly, so the last window is never a
 // sliver (at least half the one before unless a physical limit shrank it).
@@ -21,6 +26,8 @@
 #include <vector>
 
 namespace awj::coupler {
+
+inline constexpr double kMaxSubcycles = 1000;
 
 struct WindowPolicy {
   bool largest_base = true;
@@ -51,7 +58,7 @@ struct WindowChoice {
   // what the SOFT=1 stiffness s m*/dt^2 of a new contact is taken from, so
   // that the stiffness does not follow the windows it shortens.
   double reference;
-  // "stable step", "contact approach", "region reach", "contact stiffness", "max_window",
+  // "stable step", "sub-cycling", "contact approach", "region reach", "contact stiffness", "max_window",
   // "end time" (the rest taken whole) or "end time, split evenly".
   std::string limited_by;
 };

@@ -14,6 +14,19 @@ TEST(WindowPolicy, LargestStableStepMakesTheOtherParticipantSubcycle) {
   EXPECT_EQ(c.limited_by, "stable step");
 }
 
+// A participant without a stable step of its own reports a large one (a
+// rigid plate: the end time); with no particle near the surface nothing else
+// limits the window, which would then be the whole run. It is kMaxSubcycles
+// steps of the other participant instead, scale or not.
+TEST(WindowPolicy, NoParticipantSubcyclesMoreThanAThousandStepsInAWindow) {
+  WindowPolicy p;
+  p.scale = 2;
+  const WindowChoice c = choose_window(p, {{3.5e-9, 32e-6}, 0, 0, 0, 27.9e-6});
+  EXPECT_DOUBLE_EQ(c.window, kMaxSubcycles * 3.5e-9);
+  EXPECT_EQ(c.limited_by, "sub-cycling");
+  EXPECT_DOUBLE_EQ(kMaxSubcycles, 1000);
+}
+
 TEST(WindowPolicy, SmallestBaseAndScale) {
   WindowPolicy p;
   p.largest_base = false;
