@@ -10,7 +10,8 @@
 #   --only LIST        starts only these here (e.g. coupler,fem_solver) and waits for the others
 #   -h, --help         this help
 # Threads: SPH_THREADS, FEM_THREADS, COUPLER_THREADS override the defaults.
-# Exit code: 0 done, 2 case or command line refused, 1 any other failure or an interrupt.
+# One run per output folder: a second run into a busy one exits 2.
+# Exit code: 0 done, 2 case or command line refused or folder busy, 1 any other failure or an interrupt.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
@@ -39,6 +40,16 @@ fi
 name=$(basename "$case_file" .textproto)
 out=${out:-out/$name}
 mkdir -p "$out"
+# One run per output folder, before anything is written there: the lock is
+# held as long as this script or a program it started (they inherit the
+# descriptor) is alive, and the file names who holds it.
+lock=$out/.run_coupled.lock
+exec {lock_fd}>>"$lock"
+if ! flock -n "$lock_fd"; then
+  echo "run_coupled.sh: $out is in use by another run ($(cat "$lock" 2>/dev/null || echo "holder unknown")): give another --out, or wait for that run to end" >&2
+  exit 2
+fi
+echo "run_coupled.sh pid $$ on $(hostname 2>/dev/null || echo this host), case $case_file" >"$lock"
 
 # Build the three programs if one is missing or a source is newer than the
 # oldest of them (a cheap check: no CMake call on an up-to-date tree).

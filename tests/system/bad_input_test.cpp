@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include <vector>
 
 #include "run_support.hpp"
@@ -181,6 +182,38 @@ TEST(BadInput, RunCoupledHelpListsItsOptionsAndAMissingValueExitsTwo) {
     EXPECT_EQ(r.exit_code, 2) << o << "\n" << r.output;
     EXPECT_NE(r.output.find(std::string(o) + " needs"), std::string::npos) << r.output;
   }
+}
+
+// One run per output folder: a second run_coupled.sh into a folder a run is
+// writing exits 2 naming the folder and the run holding it, and touches none
+// of the first run's files (it once truncated the logs and replaced
+// processes.txt before its coupler failed to bind).
+TEST(BadInput, ASecondRunIntoABusyFolderIsRefusedAndLeavesTheFirstRunsFilesUntouched) {
+  const std::string out = fresh_out_dir("busy_folder");
+  const std::string script = source_path("run_coupled.sh");
+  const Result first = run(script + " jet_on_plate --out " + out + " --bind tcp://127.0.0.1:25301 > " + out +
+                           "/first.txt 2>&1 & echo $!");
+  const std::string pid = first.output.substr(0, first.output.find('\n'));
+  ASSERT_FALSE(pid.empty()) << first.output;
+  const auto started = std::chrono::steady_clock::now();
+  while (!std::filesystem::exists(out + "/processes.txt") &&
+         std::chrono::steady_clock::now() - started < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(std::filesystem::exists(out + "/processes.txt")) << read_text(out + "/first.txt");
+  const std::string processes = read_text(out + "/processes.txt");
+  const auto log_size = std::filesystem::file_size(out + "/coupler.log");
+
+  const Result second = run(script + " jet_on_plate --out " + out + " --bind tcp://127.0.0.1:25302");
+  EXPECT_EQ(second.exit_code, 2) << second.output;
+  EXPECT_NE(second.output.find(out + " is in use by another run (run_coupled.sh pid " + pid), std::string::npos)
+      << second.output;
+  EXPECT_EQ(read_text(out + "/processes.txt"), processes);
+  EXPECT_GE(std::filesystem::file_size(out + "/coupler.log"), log_size);
+
+  run("kill -TERM " + pid);
+  // The first run stops all its programs; then the folder is free again.
+  const Result freed = run("true; for i in $(seq 1 150); do flock -n " + out + "/.run_coupled.lock true && exit 0; sleep 0.1; done; exit 1");
+  EXPECT_EQ(freed.exit_code, 0) << read_text(out + "/first.txt");
 }
 
 TEST(BadInput, SolverGivenAMalformedEndpointExitsWithCode2NamingIt) {
