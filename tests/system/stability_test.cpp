@@ -151,18 +151,26 @@ TEST(Stability, AJetAt1000MetresPerSecondAndWindowsOf16StepsStaysOutOfThePlate) 
 // plate without heating (Bernoulli) and leaves along it: the steady force is
 // rho A v^2 and the jet's internal energy gain is at most 10 % of the kinetic
 // energy it brought, over the steady phase and over the run (issue bounds:
-// 3 % and 10 %). At alpha 1, beta 2 the heat is about 80 %; at 0.1 without shifting 14.8 %;
-// at 0.01 without it the sheet lifts off and the force is 7.4 % high
-// (docs/cases.md, "jet_on_plate").
-TEST(Stability, AtLowViscosityWithShiftingTheJetOnThePlateKeepsItsEnergyAndGivesTheMomentumFlux) {
+// 3 % and 10 %), at the AWJM jets' 300 and 600 m/s (100 and 350 MPa give
+// 320 and 600 m/s, docs/awjm.md). At alpha 1, beta 2 the heat is about 80 %;
+// at 0.1 without shifting 14.8 %; at 0.01 without it the sheet lifts off and
+// the force is 7.4 % high. The viscosity's share of the kinetic energy flux
+// goes as alpha c / v: at 150 m/s the heat is 12.2 % (docs/cases.md,
+// "jet_on_plate").
+class LowViscosityJetOnPlate : public ::testing::TestWithParam<int> {};
+
+TEST_P(LowViscosityJetOnPlate, WithShiftingTheJetKeepsItsEnergyAndGivesTheMomentumFlux) {
   constexpr double kForceTolerance = 0.03, kMaxHeat = 0.10;
-  const std::string out = fresh_out_dir("stability_alpha");
+  const int speed = GetParam();
+  const std::string out = fresh_out_dir("stability_alpha_" + std::to_string(speed));
+  // The column passes in 32 us at 300 m/s.
   const std::string case_file = jet_on_plate_with(
       out, {{"alpha: 1.0 beta: 2.0", "alpha: 0.05 beta: 0 density_diffusion: 0.1 shifting: 2"},
             {"contact { penalty_scale: 0.1 }", "contact { penalty_scale: 0.1 surface_support: true }"},
-            {"  numerics {", "  water { pressure_cutoff: 0 }\n  numerics {"}},
-      "32e-6");
-  const Result r = run_coupled(case_file, out, 25143);
+            {"  numerics {", "  water { pressure_cutoff: 0 }\n  numerics {"},
+            {"speed: 300", "speed: " + std::to_string(speed)}},
+      std::to_string(32.0 * 300 / speed) + "e-6");
+  const Result r = run_coupled(case_file, out, 25143 + speed / 300);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto history = read_csv(out + "/coupler_history.csv");
   for (const double n : history["particles_behind"]) ASSERT_EQ(n, 0.0);
@@ -195,6 +203,9 @@ TEST(Stability, AtLowViscosityWithShiftingTheJetOnThePlateKeepsItsEnergyAndGives
   EXPECT_LE(steady, kMaxHeat);
   EXPECT_LE(whole, kMaxHeat);
 }
+
+INSTANTIATE_TEST_SUITE_P(Stability, LowViscosityJetOnPlate, ::testing::Values(300, 600),
+                         [](const ::testing::TestParamInfo<int>& p) { return "At" + std::to_string(p.param) + "MetresPerSecond"; });
 
 }  // namespace
 }  // namespace awj::system_test
