@@ -201,7 +201,13 @@ void CouplingServer::collect_states() {
     }
     if (auto* d = std::get_if<protocol::Disconnected>(&got)) {
       if (Peer* p = find(d->peer)) {
-        abort_run("lost participant " + describe(*p) + ": its connection closed (the process ended or was killed)");
+        // The socket cannot tell a dead process from a dead link: both end in
+        // silence past the heartbeat timeout (or a closed connection).
+        char silent[32];
+        std::snprintf(silent, sizeof silent, "%g",
+                      protocol::ChannelOptions{}.heartbeat_misses * case_.coupling().heartbeat_interval());
+        abort_run("lost participant " + describe(*p) + ": its connection was lost (its process ended or was killed, " +
+                  "or the network to it failed: no heartbeat for " + silent + " s)");
       }
       continue;
     }

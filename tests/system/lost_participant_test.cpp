@@ -77,6 +77,10 @@ TEST(LostParticipant, KilledSolverStopsTheOthersWithinSecondsAndLeavesReadableFi
   EXPECT_NE(said.find("coupler failed (exit 1)"), std::string::npos) << said;
   const std::string coupler_log = read_text(out + "/coupler.log");
   EXPECT_NE(coupler_log.find("lost participant 'sph_solver' (particles)"), std::string::npos) << coupler_log;
+  // A killed process and a cut link look alike to the socket: the message says both.
+  EXPECT_NE(coupler_log.find("its connection was lost (its process ended or was killed, or the network to it failed"),
+            std::string::npos)
+      << coupler_log;
   const std::string fem_log = read_text(out + "/fem_solver.log");
   EXPECT_NE(fem_log.find("lost participant 'sph_solver'"), std::string::npos) << fem_log;
   EXPECT_NE(read_text(out + "/fem_solver_summary.json").find("\"ok\": false"), std::string::npos);
