@@ -39,7 +39,11 @@ std::variant<Incoming, Disconnected> CouplerChannel::receive(std::chrono::millis
     std::string peer = id.to_string();
     const int fd = body.get(ZMQ_SRCFD);
     if (fd >= 0) peer_of_fd_[fd] = peer;
-    return Incoming{peer, decode(body)};
+    try {
+      return Incoming{peer, decode(body), ""};
+    } catch (const std::runtime_error& e) {
+      return Incoming{peer, {}, e.what()};
+    }
   };
   while (true) {
     // Queued messages first: a peer's last words (Goodbye, Error) arrive

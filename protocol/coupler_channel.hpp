@@ -15,6 +15,7 @@ namespace awj::protocol {
 struct Incoming {
   std::string peer;
   wire::Envelope envelope;
+  std::string garbage;  // not empty: the frame was no Envelope, and why (envelope empty)
 };
 
 /// A participant's connection closed (crash, kill, heartbeat timeout).

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cstdio>
+#include <random>
 #include <stdexcept>
 
 namespace awj::protocol {
@@ -15,7 +17,14 @@ ParticipantChannel::ParticipantChannel(const std::string& endpoint, const std::s
   apply_options(socket_, options);
   // Queue nothing toward a coupler that is not connected yet: sends wait instead.
   socket_.set(zmq::sockopt::immediate, 1);
-  socket_.set(zmq::sockopt::routing_id, name);
+  // A routing id of its own per connection, the name with this process's id
+  // and a random tag: a ROUTER drops a second connection whose id is taken,
+  // and the intruder would never hear why. The coupler checks the names of
+  // Hello instead (docs/protocol.md).
+  std::random_device random;
+  char tag[16];
+  std::snprintf(tag, sizeof tag, "%08x", static_cast<unsigned>(random()));
+  socket_.set(zmq::sockopt::routing_id, name + "#" + std::to_string(::getpid()) + "-" + tag);
   try {
     socket_.connect(endpoint);
   } catch (const zmq::error_t& e) {

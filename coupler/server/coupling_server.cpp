@@ -61,7 +61,7 @@ std::string CouplingServer::describe(const Peer& p) const {
   return "'" + p.name + "' (" + role_name(p.role) + ")";
 }
 
-void CouplingServer::abort_run(const std::string& reason) {
+void CouplingServer::abort_run(const std::string& reason, const std::string& refused) {
   std::cerr << "coupler: error: " << reason << "\n";
   wire::Envelope e;
   e.mutable_error()->set_origin("coupler");
@@ -75,6 +75,7 @@ void CouplingServer::abort_run(const std::string& reason) {
       // That peer is the one that is gone.
     }
   }
+  if (!refused.empty()) told.push_back(refused);
   // Stay until those told have hung up (or 2 s): a connection closed under a
   // message can lose it, and the participants must learn why the run ended.
   const auto deadline = Clock::now() + std::chrono::seconds(2);
@@ -127,39 +128,43 @@ void CouplingServer::join() {
     }
     auto& in = std::get<protocol::Incoming>(got);
     wire::Envelope reply;
+    // A refused participant is told why, and the run ends for all: a
+    // participant started wrongly means the run is not the one asked for
+    // (docs/protocol.md, "Joining").
     auto refuse = [&](const std::string& why) {
       reply.mutable_error()->set_origin("coupler");
       reply.mutable_error()->set_reason(why);
-      channel_->send(in.peer, reply);
+      try {
+        channel_->send(in.peer, reply);
+      } catch (const std::exception&) {
+        // gone already
+      }
+      abort_run("refused a participant (" + in.peer + "): " + why, in.peer);
     };
+    if (!in.garbage.empty()) refuse(in.garbage);
     if (find(in.peer)) {
       // A participant that joined early may already send its first State.
       early_.push_back(std::move(in));
       continue;
     }
-    if (!in.envelope.has_hello()) {
-      refuse("the first message must be Hello");
-      continue;
-    }
+    if (!in.envelope.has_hello()) refuse("the first message must be Hello");
     const wire::Hello& h = in.envelope.hello();
     if (h.protocol_version() != protocol::kProtocolVersion) {
       refuse("protocol version " + std::to_string(h.protocol_version()) + " is not supported; this coupler speaks v" +
              std::to_string(protocol::kProtocolVersion));
-      abort_run("participant '" + h.name() + "' speaks protocol v" + std::to_string(h.protocol_version()) +
-                ", this coupler v" + std::to_string(protocol::kProtocolVersion));
     }
     if (std::find(needed.begin(), needed.end(), h.role()) == needed.end()) {
       refuse(std::string("case '") + case_.title() + "' has no " + role_name(h.role()) + " part");
-      continue;
     }
-    if (find(h.role())) {
-      refuse(std::string("a ") + role_name(h.role()) + " participant has already joined");
-      continue;
-    }
+    if (find(h.role())) refuse(std::string("a ") + role_name(h.role()) + " participant has already joined");
+    const std::string name = h.name().empty() ? in.peer : h.name();
+    for (const Peer& p : peers_)
+      if (p.name == name)
+        refuse("a participant named '" + name + "' has already joined; give each participant its own name (--name)");
     Peer joined;
     joined.id = in.peer;
     joined.role = h.role();
-    joined.name = h.name().empty() ? in.peer : h.name();
+    joined.name = name;
     peers_.push_back(std::move(joined));
     wire::Welcome& w = *reply.mutable_welcome();
     w.set_protocol_version(protocol::kProtocolVersion);
@@ -217,6 +222,7 @@ void CouplingServer::collect_states() {
       handle_stray(in);
       continue;
     }
+    if (!in.garbage.empty()) abort_run("participant " + describe(*p) + " broke protocol v1: " + in.garbage);
     if (in.envelope.has_error()) {
       abort_run("participant " + describe(*p) + " failed: " + in.envelope.error().reason());
     }

@@ -53,7 +53,10 @@ class CouplingServer {
   void apply_support_reactions(const Peer* sph, double window);
   void send_support_planes(const Peer* sph, const Peer* fem, wire::Advance& to_sph);
   void stop_all(const std::string& reason);
-  [[noreturn]] void abort_run(const std::string& reason);
+  // Sends Error(reason) to every participant that joined, waits (2 s at
+  // most) until they and `refused` (a peer just answered with an Error, or
+  // empty) have hung up, so that the message is read, and throws RunAborted.
+  [[noreturn]] void abort_run(const std::string& reason, const std::string& refused = "");
   void handle_stray(const protocol::Incoming& in);
   Peer* find(const std::string& id);
   Peer* find(wire::Role role);
