@@ -100,9 +100,13 @@ MeshGroups check_fem_mesh(const Checker& k, const Scope& s) {
   if (!k.has(g, "file") || given_path.empty()) {
     k.fail(g.line, k.dotted(g, "file"), "", "missing. Add 'file: \"NAME.msh\"' (relative to the case file's folder)");
   }
-  // The participant gets the case over the wire: resolve the path now, from
-  // the case file's folder, so that fem_solver finds the file from any working
-  // directory (on the same file system, or the same path on its machine).
+  if (k.has(g, "content")) {
+    k.fail(k.line_of(g, "content"), k.dotted(g, "content"), "",
+           "is filled by the coupler with the file's text for the Welcome; a case names the file only: remove it");
+  }
+  // The path is resolved from the case file's folder; the coupler, which
+  // reads the case, sends the file's text with it (Welcome), so that
+  // fem_solver reads no file on its own machine.
   namespace fs = std::filesystem;
   const fs::path absolute = fs::absolute(fs::path(k.file()).parent_path() / given_path).lexically_normal();
   g.msg->GetReflection()->SetString(g.msg, file, absolute.string());

@@ -132,4 +132,13 @@ cases::Case load_case(const std::string& path) {
   return parse_case(read_input_file(path, size), path);
 }
 
+void embed_mesh_file(cases::FemCase& fem) {
+  if (!fem.has_gmsh() || fem.gmsh().has_content()) return;
+  const std::string& path = fem.gmsh().file();
+  std::uintmax_t size = 0;
+  if (const std::string why = input_file_problem(path, kMaxGmshFileBytes, "the Gmsh mesh", &size); !why.empty())
+    throw CaseError("fem.gmsh.file = " + path + ": " + why);
+  fem.mutable_gmsh()->set_content(read_input_file(path, size));
+}
+
 }  // namespace awj::protocol

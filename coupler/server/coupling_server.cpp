@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "coupler/server/server_support.hpp"
+#include "protocol/case_file.hpp"
 
 namespace awj::coupler {
 namespace {
@@ -172,7 +173,14 @@ void CouplingServer::join() {
     w.set_end_time(case_.end_time());
     w.set_output_interval(case_.output_interval());
     if (h.role() == wire::PARTICLES) *w.mutable_particles_case() = case_.sph();
-    if (h.role() == wire::SURFACE) *w.mutable_surface_case() = case_.fem();
+    if (h.role() == wire::SURFACE) {
+      *w.mutable_surface_case() = case_.fem();
+      try {
+        protocol::embed_mesh_file(*w.mutable_surface_case());
+      } catch (const protocol::CaseError& e) {
+        abort_run(std::string("cannot send the mesh to ") + describe(peers_.back()) + ": " + e.what());
+      }
+    }
     w.mutable_region()->set_unbounded(true);
     w.mutable_window_policy()->set_description(
         std::string("window = min(") + std::to_string(policy_.scale) + " x " +

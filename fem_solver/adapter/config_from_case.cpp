@@ -38,7 +38,10 @@ CylinderSpec cylinder(const cases::CylinderMesh& c) {
 std::map<std::string, std::vector<int>> given_mesh(const cases::FemCase& c, Config& k) {
   if (c.has_cylinder()) k.hex_mesh = std::make_shared<const Mesh>(build_cylinder_mesh(cylinder(c.cylinder())));
   if (!c.has_gmsh()) return {};
-  GmshMesh g = read_gmsh(c.gmsh().file(), c.gmsh().scale());
+  // The mesh travels in the case when the coupler sent it (Welcome): then no
+  // file is read on this machine.
+  GmshMesh g = c.gmsh().has_content() ? parse_gmsh(c.gmsh().content(), c.gmsh().file(), c.gmsh().scale())
+                                      : read_gmsh(c.gmsh().file(), c.gmsh().scale());
   k.hex_mesh = std::make_shared<const Mesh>(std::move(g.mesh));
   return std::move(g.node_groups);
 }

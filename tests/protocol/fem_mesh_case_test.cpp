@@ -107,6 +107,22 @@ TEST_F(FemMeshCase, GmshPathIsMadeAbsoluteFromTheCaseFilesFolder) {
   EXPECT_EQ(c.fem().fixed(0).group(), "bottom");
 }
 
+// The coupler sends the mesh with the case: embed_mesh_file puts the file's
+// text, byte for byte, into gmsh.content, so that a solver on another
+// machine reads no file. A case may not set it itself.
+TEST_F(FemMeshCase, TheMeshFileTravelsWithTheCaseAndACaseMayNotSetItsText) {
+  cases::Case c = parse_case(kGmsh, case_name());
+  EXPECT_FALSE(c.fem().gmsh().has_content());
+  protocol::embed_mesh_file(*c.mutable_fem());
+  EXPECT_EQ(c.fem().gmsh().content(), fem::test::kTwoCubesMsh);
+  cases::Case box = parse_case("end_time: 1e-6\nfem { mesh { x { min: 0 max: 1 cells: 1 } y { min: 0 max: 1 cells: 1 }"
+                               " z { min: 0 max: 1 cells: 1 } } }\n", case_name());
+  protocol::embed_mesh_file(*box.mutable_fem());
+  EXPECT_FALSE(box.fem().has_gmsh());
+  const std::string m = refusal(replace(kGmsh, "file: \"two_cubes.msh\"", "file: \"two_cubes.msh\" content: \"x\""));
+  EXPECT_NE(m.find(":3: fem.gmsh.content: is filled by the coupler"), std::string::npos) << m;
+}
+
 TEST_F(FemMeshCase, GmshWithoutFileIsRefused) {
   const std::string m = refusal(replace(kGmsh, "file: \"two_cubes.msh\"", ""));
   EXPECT_NE(m.find(case_name() + ":3: fem.gmsh.file: missing. Add 'file: \"NAME.msh\"'"), std::string::npos) << m;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <thread>
 
+#include "../fem/gmsh_test_mesh.hpp"
 #include "protocol/participant_channel.hpp"
 #include "run_support.hpp"
 
@@ -107,6 +108,21 @@ TEST(Handshake, WelcomeCarriesTheCaseSectionEndTimeAndAnUnboundedRegion) {
   EXPECT_EQ(w.surface_case().mesh().x().cells(), 1);
   EXPECT_DOUBLE_EQ(w.surface_case().material().density(), 7860);  // default filled in by the coupler
   EXPECT_TRUE(w.region().unbounded());
+}
+
+// Nothing read by path on a participant's machine: the Welcome carries the
+// Gmsh file's text with the case, byte for byte.
+TEST(Handshake, WelcomeCarriesTheMeshFileWithTheCase) {
+  const std::string mesh = fresh_out_dir("handshake_mesh_file") + "/two_cubes.msh";
+  std::ofstream(mesh) << fem::test::kTwoCubesMsh;
+  const std::string text = "end_time: 1e-6\ncoupling { join_timeout: 20 }\nfem { gmsh { file: \"" + mesh + "\" } }\n";
+  CouplerProcess coupler("handshake_mesh", 25126, text.c_str());
+  protocol::ParticipantChannel ch(coupler.endpoint(), "third_party", {});
+  ch.send(hello(1, wire::SURFACE), 10s);
+  const wire::Envelope answer = ch.receive(10s);
+  ASSERT_TRUE(answer.has_welcome()) << (answer.has_error() ? answer.error().reason() : "");
+  EXPECT_EQ(answer.welcome().surface_case().gmsh().file(), mesh);
+  EXPECT_EQ(answer.welcome().surface_case().gmsh().content(), fem::test::kTwoCubesMsh);
 }
 
 // A participant started wrongly means the run is not the one asked for:
