@@ -1,8 +1,10 @@
 // What the coupler server records: the per-window history's columns, the
 // coupled energy balance, the progress line and the run summary.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "coupler/server/coupling_server.hpp"
@@ -121,6 +123,18 @@ void CouplingServer::write_summary(bool ok, const std::string& why) const {
   auto& parts = s.object("participants");
   for (const auto& p : peers_) parts.set(p.name, role_name(p.role));
   s.write(options_.out_dir + "/coupler_summary.json");
+  // The participants' summaries as their Goodbye carried them, into the
+  // coupler's folder: a run spread over machines has them all in one place.
+  for (const auto& p : peers_) {
+    if (p.summary_json.empty()) continue;
+    std::string file = p.name;  // a name as a file name: letters, digits, '-', '_', '.' only
+    for (char& ch : file)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_' && ch != '.') ch = '_';
+    const std::string dir = options_.out_dir + "/participants";
+    std::filesystem::create_directories(dir);
+    protocol::output::atomic_write_text(dir + "/" + file + "_summary.json",
+                                        p.summary_json.back() == '\n' ? p.summary_json : p.summary_json + "\n");
+  }
   if (!options_.quiet) std::cout << s.to_string() << "\n";
 }
 

@@ -22,6 +22,11 @@ TEST(CoupledMomentum, TotalMomentumOfParticlesAndNodesIsConserved) {
   const auto p0s = json_numbers(out + "/sph_solver_summary.json", "momentum_initial");
   const auto p1s = json_numbers(out + "/sph_solver_summary.json", "momentum_final");
   const auto p0f = json_numbers(out + "/fem_solver_summary.json", "momentum_initial");
+  // The coupler gathers what each participant's Goodbye said into its folder.
+  for (const char* name : {"sph_solver", "fem_solver"})
+    EXPECT_EQ(read_text(out + "/participants/" + name + "_summary.json"),
+              read_text(out + "/" + name + "_summary.json"))
+        << name;
   const auto p1f = json_numbers(out + "/fem_solver_summary.json", "momentum_final");
   ASSERT_EQ(p0s.size(), 3u);
   double total0 = 0, change = 0, exchanged = 0;
