@@ -102,8 +102,12 @@ void check_sph_numerics(const Checker& k, const Scope& s) {
   k.number(num, "beta", between(0, 10), 2.0);
   k.number(num, "density_diffusion", between(0, 1), 0.0);
   k.number(num, "xsph", between(0, 1), 0.0);
-  // Chrono::FSI documents A in 1 to 6 (its shifting_diffusion_A, default 2).
-  k.number(num, "shifting", between(0, 6), 0.0);
+  // Chrono::FSI documents A in 1 to 6 (its shifting_diffusion_A, default 2);
+  // on jet_on_wall at alpha 0.01 the force is +2.2 % at 2, +3.3 % at 3,
+  // +6.4 % at 4 and +6.7 % at 6 (docs/cases.md), so above 2 it is refused.
+  k.number(num, "shifting",
+           between(0, 6).physical(0, kMaxShifting, "above 2 the jet on a wall pushes 3.3 % too hard at 3, 6.4 % at 4"),
+           0.0);
   // LS-DYNA *SECTION_SPH defaults HMIN 0.2, HMAX 2.0. With h ~ rho^(-1/3),
   // h = 0.1 h0 is a thousandfold compression, which no liquid or solid takes.
   k.number(num, "hmin", Range{0, true, 1, false, ""}.physical(0.1, 1, "0.1 h0 is a thousandfold compression"), 0.2);

@@ -135,6 +135,8 @@ inline constexpr double kMaxSphCfl = 0.5;
 inline constexpr double kMinCoupledAlpha = 0.1;
 inline constexpr double kMinCoupledAlphaShifted = 0.05;
 inline constexpr double kMinShiftingForLowAlpha = 1.0;
+// The largest particle shifting coefficient (case_checks_sph.cpp).
+inline constexpr double kMaxShifting = 2.0;
 // The fewest particles across a jet with the surface support (case_checks.cpp):
 // jet_on_plate's steady force was +5.5 % at 5 across, +4.3 % at 6, +2.4 % at
 // 8 and +0.9 % at 10 (docs/stability.md).

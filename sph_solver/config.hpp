@@ -101,9 +101,9 @@ struct Numerics {
   /// XSPH drift correction epsilon (Monaghan 1989), in [0, 1]; 0 = off
   /// (default), typical 0.5. Affects positions only, never v or momentum.
   double xsph = 0.0;
-  /// Fickian particle shifting coefficient A (Skillen et al. 2013; the
-  /// range 1 to 6 of Chrono::FSI's shifting_diffusion_A, default 2 there),
-  /// particle_shifting.cpp; 0 = off (default). Positions only.
+  /// Fickian particle shifting coefficient A (Skillen et al. 2013, whose
+  /// A = 2, Chrono::FSI's default), particle_shifting.cpp; 0 = off
+  /// (default), at most 2 (the case checker). Positions only.
   double shifting = 0.0;
 
   /// Smoothing-length evolution (Wang et al. 2010 sect. 2.2), with d = 3:

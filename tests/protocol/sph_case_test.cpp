@@ -87,7 +87,8 @@ coupling { contact { surface_support: true } }
                  "sph.numerics.alpha = 0.05: out of range for a jet on a target: it must be at least 0.1 (0.05 with "
                  "coupling.contact.surface_support and sph.numerics.shifting >= 1)");
   expect_refused(replace(coupled, "shifting: 2", "shifting: 0.5"), "4:", "it must be at least 0.1 (0.05 with");
-  expect_refused(replace(coupled, "shifting: 2", "shifting: 7"), "4:", "sph.numerics.shifting = 7: out of range");
+  // Above 2 a jet on a wall pushes too hard (+3.3 % at 3; docs/cases.md).
+  expect_refused(replace(coupled, "shifting: 2", "shifting: 3"), "4:", "sph.numerics.shifting = 3: out of range");
 }
 
 TEST(SphCase, TheSurfaceSupportOnACoarseJetIsRefusedNamingTheSpacingThatWouldDo) {
