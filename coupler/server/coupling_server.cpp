@@ -62,20 +62,23 @@ std::string CouplingServer::describe(const Peer& p) const {
   return "'" + p.name + "' (" + role_name(p.role) + ")";
 }
 
-void CouplingServer::abort_run(const std::string& reason, const std::string& refused) {
-  std::cerr << "coupler: error: " << reason << "\n";
+bool CouplingServer::send_error(const std::string& peer, const std::string& reason) {
   wire::Envelope e;
   e.mutable_error()->set_origin("coupler");
   e.mutable_error()->set_reason(reason);
-  std::vector<std::string> told;
-  for (const auto& p : peers_) {
-    try {
-      channel_->send(p.id, e);
-      told.push_back(p.id);
-    } catch (const std::exception&) {
-      // That peer is the one that is gone.
-    }
+  try {
+    channel_->send(peer, e);
+    return true;
+  } catch (const std::exception&) {
+    return false;  // that peer is the one that is gone
   }
+}
+
+void CouplingServer::abort_run(const std::string& reason, const std::string& refused) {
+  std::cerr << "coupler: error: " << reason << "\n";
+  std::vector<std::string> told;
+  for (const auto& p : peers_)
+    if (send_error(p.id, reason)) told.push_back(p.id);
   if (!refused.empty()) told.push_back(refused);
   // Stay until those told have hung up (or 2 s): a connection closed under a
   // message can lose it, and the participants must learn why the run ended.
@@ -93,13 +96,7 @@ void CouplingServer::abort_run(const std::string& reason, const std::string& ref
 }
 
 void CouplingServer::handle_stray(const protocol::Incoming& in) {
-  wire::Envelope e;
-  e.mutable_error()->set_origin("coupler");
-  e.mutable_error()->set_reason("this coupler already runs a case with its participants; start another coupler on another endpoint");
-  try {
-    channel_->send(in.peer, e);
-  } catch (const std::exception&) {
-  }
+  send_error(in.peer, "this coupler already runs a case with its participants; start another coupler on another endpoint");
 }
 
 void CouplingServer::join() {
@@ -128,18 +125,11 @@ void CouplingServer::join() {
       continue;
     }
     auto& in = std::get<protocol::Incoming>(got);
-    wire::Envelope reply;
     // A refused participant is told why, and the run ends for all: a
     // participant started wrongly means the run is not the one asked for
-    // (docs/protocol.md, "Joining").
+    // (docs/protocol.md, "Errors").
     auto refuse = [&](const std::string& why) {
-      reply.mutable_error()->set_origin("coupler");
-      reply.mutable_error()->set_reason(why);
-      try {
-        channel_->send(in.peer, reply);
-      } catch (const std::exception&) {
-        // gone already
-      }
+      send_error(in.peer, why);
       abort_run("refused a participant (" + in.peer + "): " + why, in.peer);
     };
     if (!in.garbage.empty()) refuse(in.garbage);
@@ -167,6 +157,7 @@ void CouplingServer::join() {
     joined.role = h.role();
     joined.name = name;
     peers_.push_back(std::move(joined));
+    wire::Envelope reply;
     wire::Welcome& w = *reply.mutable_welcome();
     w.set_protocol_version(protocol::kProtocolVersion);
     w.set_case_title(case_.title());
@@ -217,8 +208,7 @@ void CouplingServer::collect_states() {
         // The socket cannot tell a dead process from a dead link: both end in
         // silence past the heartbeat timeout (or a closed connection).
         char silent[32];
-        std::snprintf(silent, sizeof silent, "%g",
-                      protocol::ChannelOptions{}.heartbeat_misses * case_.coupling().heartbeat_interval());
+        std::snprintf(silent, sizeof silent, "%g", heartbeat_timeout_s_);
         abort_run("lost participant " + describe(*p) + ": its connection was lost (its process ended or was killed, " +
                   "or the network to it failed: no heartbeat for " + silent + " s)");
       }
@@ -285,6 +275,7 @@ int CouplingServer::run() {
   try {
     protocol::ChannelOptions copts;
     copts.heartbeat_interval = ms(case_.coupling().heartbeat_interval());
+    heartbeat_timeout_s_ = 1e-3 * static_cast<double>(copts.heartbeat_interval.count()) * copts.heartbeat_misses;
     channel_ = std::make_unique<protocol::CouplerChannel>(endpoint_, copts);
     if (!options_.quiet) std::cerr << "coupler: listening on " << endpoint_ << "\n";
     join();

@@ -58,6 +58,8 @@ class CouplingServer {
   // empty) have hung up, so that the message is read, and throws RunAborted.
   [[noreturn]] void abort_run(const std::string& reason, const std::string& refused = "");
   void handle_stray(const protocol::Incoming& in);
+  // Error{origin "coupler", reason} to `peer`; false when it is gone.
+  bool send_error(const std::string& peer, const std::string& reason);
   Peer* find(const std::string& id);
   Peer* find(wire::Role role);
   void write_progress(bool force);
@@ -69,6 +71,7 @@ class CouplingServer {
   ServerOptions options_;
   std::string endpoint_;
   std::chrono::milliseconds join_timeout_, silence_timeout_;
+  double heartbeat_timeout_s_ = 0;  // silence after which the channel drops a peer (set by run())
   WindowPolicy policy_;
   ContactParameters contact_params_;
   std::unique_ptr<protocol::CouplerChannel> channel_;
