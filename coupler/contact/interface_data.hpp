@@ -35,6 +35,10 @@ struct SurfaceInterface {
   // Counter-clockwise seen from outside, so the outward normal is
   // (x2-x0) x (x3-x1).
   std::vector<std::array<int, 4>> faces;
+  // Changes whenever faces appear or vanish (erosion): the State's
+  // face_revision (docs/protocol.md). Within one revision a face can come
+  // under a particle only by the particle's or the face's motion.
+  std::uint64_t face_revision = 0;
 
   std::size_t node_count() const { return x.size(); }
   std::size_t face_count() const { return faces.size(); }

@@ -9,7 +9,7 @@ namespace awj::coupler {
 SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
                          double radius) {
   SelectedFace behind, front;
-  behind.distance = std::numeric_limits<double>::infinity();
+  behind.distance = -std::numeric_limits<double>::infinity();
   front.distance = std::numeric_limits<double>::infinity();
   int nearest_face = -1;
   double nearest = std::numeric_limits<double>::infinity();
@@ -28,7 +28,7 @@ SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, 
     }
     if (projection.inside && d < 0.0) {
       const double max_depth = std::max(radius, 0.5 * hash.face_extent(face));
-      if (d >= -max_depth && (d < behind.distance || (d == behind.distance && face < behind.face)))
+      if (d >= -max_depth && (d > behind.distance || (d == behind.distance && face < behind.face)))
         behind = {face, projection, d, projection.normal};
       continue;
     }

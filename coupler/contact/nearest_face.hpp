@@ -43,11 +43,14 @@ struct SelectedFace {
 //   that face's normal would push it into the wall. Nearest to an edge or a
 //   corner, p is outside: that happens outside a convex rim, while a point
 //   inside a concave crease projects into one of its faces, nearer.
-// - p inside: of the faces p projects into, the one with the deepest
+// - p inside: of the faces p projects into, the one with the least deep
 //   d = (p - x_c).n in [-max_depth, 0) (max_depth = max(r_p, extent/2), like
-//   OpenRadioss TYPE7's gap-limited search). In a concave dent p can be in
-//   front of one face and behind its neighbour; the least penetrated face
-//   would let it sink into the neighbour unresisted.
+//   OpenRadioss TYPE7's gap-limited search): the nearest way out. Inside a
+//   block's convex edge (an element beside an eroded one) p is behind its
+//   top face and its side face; the deeper one would push p through the
+//   block. (In a concave dent p can be in front of one face and behind its
+//   neighbour: being inside, it takes the face it is behind, not the front
+//   one, which would let it sink into the neighbour unresisted.)
 // - p outside: the closest point within r_p over the faces it projects into
 //   and, where it projects beyond a face's edge, the clamped point on that
 //   edge or corner, for a face whose outer side p is on. The normal is then

@@ -54,6 +54,9 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
   validate_window(window);
 
   resize_buffers(particles.size(), surface.node_count());
+  surface_changed_ = first_window_ || surface.face_revision != last_revision_;
+  last_revision_ = surface.face_revision;
+  first_window_ = false;
   predict_mid_window(particles, window, predicted_particles_);
   predict_mid_window(surface, window, predicted_surface_);
   double max_radius = 0.0;
@@ -149,10 +152,12 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
       const double before = was ? last->penetration : 0.0, ignored_before = was ? last->ignored : 0.0;
       if (was) carried_stiffness = last->stiffness;
       // It may grow by what the particle closes in a window (twice, for the
-      // acceleration within it) since the last one; any more is ignored, and
-      // the ignored part shrinks as the particle backs out.
+      // acceleration within it) since the last one; any more is ignored if
+      // the faces changed (erosion) or the particle is new to the contact,
+      // and the ignored part shrinks as the particle backs out.
       const double allowed = 2.0 * approach_speed * window + 1e-3 * radius;
-      ignored = std::min(ignored_before + std::max(0.0, penetration - before - allowed), penetration);
+      const double appeared = surface_changed_ || !was ? std::max(0.0, penetration - before - allowed) : 0.0;
+      ignored = std::min(ignored_before + appeared, penetration);
       penetration_[i] = penetration;
       ignored_[i] = ignored;
     }

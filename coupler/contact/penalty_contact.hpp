@@ -67,6 +67,14 @@ class PenaltyContact {
     double penetration, ignored, stiffness;
   };
   std::vector<Carried> carried_, carried_next_;  // sorted by id
+  // The face revision of the last window: a penetration can appear without
+  // the particle's approach only when it changes (erosion exposed a face) or
+  // for a particle new to the contact. Within a revision a jump is real: a
+  // particle in a crease, switching between the faces it touches, or moved
+  // by particle shifting, and ignoring each jump let it sink through the
+  // crater's floor unresisted.
+  std::uint64_t last_revision_ = 0;
+  bool first_window_ = true, surface_changed_ = true;
   std::vector<double> penetration_, ignored_, stiffness_;  // per particle of this window
   std::vector<double> stiffness_time_;  // sqrt(mu/k) of its spring, 0: none
   std::vector<double> behind_depth_;    // > r: the centre is this far behind a face

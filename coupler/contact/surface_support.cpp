@@ -4,6 +4,29 @@
 #include "coupler/contact/nearest_face.hpp"
 
 namespace awj::coupler {
+namespace {
+
+// cos 30 deg: faces whose normals differ by more meet at a crease or a rim
+// (an eroded element's wall and floor meet at 90 deg); a mesh's gently
+// curved surface turns by less from face to face.
+constexpr double kCreaseCosine = 0.8660254037844387;
+
+// Whether a face within `reach` of p (its nearest point, clamped to the
+// face) turns away from `normal` by more than the crease angle: one plane
+// cannot stand for the surface over p's kernel there.
+bool crease_within(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
+                   const Eigen::Vector3d& normal, double reach) {
+  for (const int face : hash.candidates(p)) {
+    if (!hash.inflated_box_contains(face, p)) continue;
+    const QuadProjection q = project_onto_bilinear_quad(face_corners(surface, face), p);
+    if (q.normal.squaredNorm() == 0.0) continue;  // degenerate face
+    const double distance = q.inside ? std::abs(q.signed_distance) : (p - q.point).norm();
+    if (distance < reach && q.normal.dot(normal) < kCreaseCosine) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 void SupportPlanes::clear() {
   particle.clear();
@@ -37,7 +60,14 @@ const SupportPlanes& SurfaceSupport::find(const ParticleInterface& particles, co
     // mirrors neighbours next to the particle: the water there runs free,
     // held by the penalty contact alone (at a 6-particle jet on
     // jet_on_plate such planes blew the run up at the plate's edge).
+    // In a crease (an eroded pit's floor and wall) or near a rim within the
+    // kernel's reach, a plane mirrors the fluid across one face and leaves
+    // the other unrepresented: the particle's kernel is short on that side,
+    // and its pressure and particle shifting push it into that face (on
+    // awjm_coarse_100MPa at 0.1275 mm, particles sank through the crater's
+    // floor that way). Such particles too are held by the penalty contact alone.
     if (s.face < 0 || s.inside_depth > 0.0 || !(s.distance > 0.0) || !s.projection.inside) continue;
+    if (crease_within(hash_, surface, p, s.normal, reach)) continue;
     face_[i] = s.face;
     xi_[i] = s.projection.xi;
     eta_[i] = s.projection.eta;

@@ -85,6 +85,7 @@ void SurfaceFromWire::update(const wire::SurfaceState& s, SurfaceInterface& out)
   auto local = [&](long long id) { return local_index(id); };
   // Faces with a node outside this State's region are out of reach this window.
   out.faces.clear();
+  out.face_revision = revision_;
   for (std::size_t f = 0; 4 * f < face_node_ids_.size(); ++f) {
     std::array<int, 4> q;
     bool whole = true;

@@ -26,13 +26,13 @@ struct ReferenceContact {
 
 // All-pairs reference of the face selection rule (penalty_contact.cpp):
 // every face is projected. A centre behind the surface takes the inside
-// projection with the deepest d = (p - x_c).n in [-max(r, extent/2), 0);
+// projection with the least deep d = (p - x_c).n in [-max(r, extent/2), 0);
 // otherwise the nearest point within r over the inside projections with
 // d >= 0 and the clamped ones (edges, corners) with d >= 0 (lower index on
 // ties); contact when that distance - r < 0.
 ReferenceContact brute_force_contact(const SurfaceInterface& s, const Eigen::Vector3d& p, double radius) {
   ReferenceContact behind, front;
-  double behind_d = std::numeric_limits<double>::infinity(), front_d = behind_d;
+  double behind_d = -std::numeric_limits<double>::infinity(), front_d = std::numeric_limits<double>::infinity();
   for (int f = 0; f < static_cast<int>(s.face_count()); ++f) {
     QuadCorners c;
     for (int a = 0; a < 4; ++a) {
@@ -42,7 +42,7 @@ ReferenceContact brute_force_contact(const SurfaceInterface& s, const Eigen::Vec
     const QuadProjection q = project_onto_bilinear_quad(c, p);
     const double d = q.signed_distance;
     if (q.inside && d < 0.0) {
-      if (d >= -std::max(radius, 0.5 * bilinear_quad_extent(c)) && d < behind_d) {
+      if (d >= -std::max(radius, 0.5 * bilinear_quad_extent(c)) && d > behind_d) {
         behind_d = d;
         behind = {f, q.xi, q.eta, d - radius};
       }

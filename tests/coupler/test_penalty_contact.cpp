@@ -537,6 +537,72 @@ TEST(PenaltyContact, BeforeAThinWallTheNearFacePushesNotTheFarOne) {
   EXPECT_EQ(result.particles_behind, 0);
 }
 
+// A block's convex edge along y: the top face z = 0 over x in [-1, 0]
+// (normal +z) and the side face x = 0 over z in [-1, 0] (normal +x), sharing
+// the edge nodes, as an element beside an eroded one shows them.
+SurfaceInterface convex_edge() {
+  SurfaceInterface s;
+  const double xs[6] = {-1, 0, 0, -1, 0, 0}, ys[6] = {-1, -1, 1, 1, -1, 1}, zs[6] = {0, 0, 0, 0, -1, -1};
+  for (int a = 0; a < 6; ++a) {
+    s.x.push_back(xs[a]);
+    s.y.push_back(ys[a]);
+    s.z.push_back(zs[a]);
+    s.vx.push_back(0.0);
+    s.vy.push_back(0.0);
+    s.vz.push_back(0.0);
+    s.mass.push_back(1.0);
+  }
+  s.faces.push_back({0, 1, 2, 3});  // top, normal +z
+  s.faces.push_back({4, 5, 2, 1});  // side, normal +x
+  return s;
+}
+
+TEST(PenaltyContact, InsideABlocksEdgeTheNearestFacePushesTheCentreOut) {
+  // Reference: geometry. A centre 0.2 r behind the side face and 0.8 r below
+  // the top face projects into both; the way out is through the nearer, the
+  // side face (penetration 1.2 r along +x). The deeper one would push the
+  // particle up through the block along +z with 1.8 r, past the stiffening
+  // spring's gap (particles in an eroded pit got so). Tolerance 1e-12 relative.
+  const double r = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
+  ParticleInterface p;
+  add_particle(p, {-0.2 * r, 0.1, -0.8 * r}, Eigen::Vector3d::Zero(), mass, r);  // no id: nothing is ignored
+  PenaltyContact contact;
+  const ContactResult& result = contact.compute(p, convex_edge(), {scale, 0.0, 0.0}, window);
+  const double k = scale * mass / (window * window);
+  ASSERT_EQ(result.active_pairs, 1);
+  EXPECT_EQ(result.particle_face[0], 1);
+  const Eigen::Vector3d expected = spring_force(k, r, 1.2 * r) * Eigen::Vector3d::UnitX();
+  EXPECT_LE((particle_force(result, 0) - expected).norm(), 1e-12 * expected.norm());
+}
+
+TEST(PenaltyContact, APenetrationThatAppearsWithoutErosionIsResistedAndWithErosionIgnored) {
+  // Reference: the IGNORE rule (penalty_contact.hpp) holds for faces that
+  // erosion exposes, a new face revision. Within one revision a particle in
+  // contact that is moved deeper without approaching (particle shifting does
+  // that, or switching to another face of a crease) is resisted for all of
+  // its penetration: ignoring each such jump let a particle creep through a
+  // crater's floor. After the revision changes, the same jump is ignored.
+  // Tolerance 1e-12 relative.
+  const double radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
+  const double allowance = 1e-3 * radius, start = 0.1 * radius, jump = 0.2 * radius;
+  SurfaceInterface surface = flat_square_face(1.0);
+  ParticleInterface particle;
+  add_particle(particle, {0.1, 0.2, radius - allowance}, Eigen::Vector3d::Zero(), mass, radius);
+  particle.id = {7};
+  PenaltyContact contact;
+  const double k = scale * mass / (window * window);
+  auto force = [&] { return contact.compute(particle, surface, {scale, 0.0, 0.0}, window).particle_fz[0]; };
+  ASSERT_NEAR(force(), spring_force(k, radius, allowance), 1e-12 * k * allowance);
+  particle.z[0] = radius - start;  // pressed in at rest, within the revision: resisted
+  force();
+  particle.z[0] -= jump;
+  EXPECT_NEAR(force(), spring_force(k, radius, start + jump), 1e-12 * spring_force(k, radius, start + jump));
+  surface.face_revision = 1;  // the faces changed: the next jump is the face's, not the particle's
+  particle.z[0] -= jump;
+  const double resisted = start + jump + allowance;
+  EXPECT_NEAR(force(), spring_force(k, radius, resisted), 1e-12 * spring_force(k, radius, resisted));
+}
+
 TEST(PenaltyContact, StiffnessTimeKeepsEachSpringAQuarterOfItsStabilityLimit) {
   // Reference: a two-body spring oscillates at omega = sqrt(k_t/mu), mu the
   // reduced mass of the particle and the face at the contact point

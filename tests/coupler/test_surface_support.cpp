@@ -2,6 +2,7 @@
 // get a tangent plane of the surface, and the plane they get.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "coupler/contact/surface_support.hpp"
@@ -56,6 +57,55 @@ TEST(SurfaceSupport, ParticlesInFrontWithinTheReachGetTheTangentPlaneAtTheirNear
     double sum = 0;
     for (double n : planes.weights[e]) sum += n;
     EXPECT_NEAR(sum, 1.0, 1e-12);
+  }
+}
+
+// Two rows of faces meeting along x = kSide: the floor z = 0 for x in
+// [0, kSide] and a second row turned up by `degrees` about that line (90: an
+// eroded pit's wall), each kSide deep in y.
+SurfaceInterface kinked_surface(double degrees) {
+  const double c = std::cos(degrees * M_PI / 180.0), s = std::sin(degrees * M_PI / 180.0);
+  SurfaceInterface k;
+  const double xs[3] = {0.0, kSide, kSide * (1.0 + c)}, zs[3] = {0.0, 0.0, kSide * s};
+  for (int i = 0; i < 3; ++i)
+    for (const double y : {0.0, kSide}) {
+      k.x.push_back(xs[i]);
+      k.y.push_back(y);
+      k.z.push_back(zs[i]);
+      k.vx.push_back(0.0);
+      k.vy.push_back(0.0);
+      k.vz.push_back(0.0);
+      k.mass.push_back(1e-3);
+    }
+  // Nodes 2 i (y = 0) and 2 i + 1 (y = kSide); counter-clockwise from above.
+  k.faces.push_back({0, 2, 3, 1});
+  k.faces.push_back({2, 4, 5, 3});
+  return k;
+}
+
+// A plane mirrors the fluid across one face. Where another face that turns
+// by more than 30 degrees lies within the reach (a pit's floor and wall),
+// the mirror would leave that face unrepresented in the particle's kernel,
+// and the particle gets no plane (it is held by the penalty contact); a
+// gentle turn keeps it.
+TEST(SurfaceSupport, NoPlaneWhereAFaceThatTurnsMoreThanThirtyDegreesIsWithinTheReach) {
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  // Over the floor, 0.4 reach from the fold line and 0.3 reach above the
+  // floor: nearest to the floor; the turned face is within the reach.
+  const Eigen::Vector3d near_fold(kSide - 0.4 * kReach, 0.5 * kSide, 0.3 * kReach);
+  // Over the floor, 1.5 reach from the fold line: the turned face is beyond
+  // the reach whatever its angle.
+  const Eigen::Vector3d far_from_fold(kSide - 1.5 * kReach, 0.5 * kSide, 0.3 * kReach);
+  for (const double degrees : {90.0, 45.0, 20.0}) {
+    ParticleInterface p;
+    testing::add_particle(p, near_fold, zero, 1e-9, 5e-5);
+    testing::add_particle(p, far_from_fold, zero, 1e-9, 5e-5);
+    SurfaceSupport support;
+    const SupportPlanes& planes = support.find(p, kinked_surface(degrees), kReach);
+    const bool crease = degrees > 30.0;
+    ASSERT_EQ(planes.size(), crease ? 1u : 2u) << degrees << " deg";
+    EXPECT_EQ(planes.particle.back(), 1u) << degrees << " deg";
+    EXPECT_NEAR(planes.nz.back(), 1.0, 1e-12) << degrees << " deg";
   }
 }
 
