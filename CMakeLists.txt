@@ -19,6 +19,10 @@ find_package(Protobuf REQUIRED)
 find_package(GTest REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+# The Python participants (participants/) run on Debian's python3, whose
+# python3-zmq and python3-protobuf scripts/setup.sh installs.
+set(AWJ_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with python3-zmq and python3-protobuf, for participants/")
+
 enable_testing()
 
 # AWJ_SKIP leaves parts out of a developer build (e.g. "output;fem_solver").

@@ -12,7 +12,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 packages=(build-essential cmake pkg-config libeigen3-dev libzmq3-dev cppzmq-dev libhdf5-dev hdf5-tools
           protobuf-compiler libprotobuf-dev libgtest-dev libomp-dev
           gmsh  # gmsh: tests/fem/gmsh_program_test.cpp meshes a .geo with it
-          python3 python3-matplotlib)  # python3, python3-matplotlib: scripts/awjm_sweep.py plots
+          python3 python3-matplotlib  # python3, python3-matplotlib: scripts/awjm_sweep.py plots
+          python3-zmq python3-protobuf)  # participants/*.py, the Python participants, and their system tests
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
