@@ -78,7 +78,7 @@ void CouplingServer::abort_run(const std::string& reason, const std::string& ref
   std::cerr << "coupler: error: " << reason << "\n";
   std::vector<std::string> told;
   for (const auto& p : peers_)
-    if (send_error(p.id, reason)) told.push_back(p.id);
+    if (!p.lost && send_error(p.id, reason)) told.push_back(p.id);
   if (!refused.empty()) told.push_back(refused);
   // Stay until those told have hung up (or 2 s): a connection closed under a
   // message can lose it, and the participants must learn why the run ended.
@@ -93,6 +93,15 @@ void CouplingServer::abort_run(const std::string& reason, const std::string& ref
     }
   }
   throw RunAborted{reason};
+}
+
+void CouplingServer::abort_lost(Peer& p, const std::string& evidence) {
+  p.lost = true;
+  // The socket cannot tell a dead process from a dead link: both end in
+  // silence past the heartbeat timeout, a closed connection or a send that
+  // finds no route.
+  abort_run("lost participant " + describe(p) + ": its connection was lost (its process ended or was killed, " +
+            "or the network to it failed: " + evidence + ")");
 }
 
 void CouplingServer::handle_stray(const protocol::Incoming& in) {
@@ -121,7 +130,10 @@ void CouplingServer::join() {
                 "fem_solver for surface) or raise coupling.join_timeout");
     }
     if (auto* d = std::get_if<protocol::Disconnected>(&got)) {
-      if (Peer* p = find(d->peer)) abort_run("lost participant " + describe(*p) + " before the run started");
+      if (Peer* p = find(d->peer)) {
+        p->lost = true;
+        abort_run("lost participant " + describe(*p) + " before the run started");
+      }
       continue;
     }
     auto& in = std::get<protocol::Incoming>(got);
@@ -133,8 +145,11 @@ void CouplingServer::join() {
       abort_run("refused a participant (" + in.peer + "): " + why, in.peer);
     };
     if (!in.garbage.empty()) refuse(in.garbage);
-    if (find(in.peer)) {
-      // A participant that joined early may already send its first State.
+    if (Peer* p = find(in.peer)) {
+      // A participant that joined early may already send its first State,
+      // or give up (a case it cannot use): its Error ends the run with its
+      // reason, before its hang-up would be taken for a lost connection.
+      if (in.envelope.has_error()) abort_run("participant " + describe(*p) + " failed: " + in.envelope.error().reason());
       early_.push_back(std::move(in));
       continue;
     }
@@ -205,12 +220,9 @@ void CouplingServer::collect_states() {
     }
     if (auto* d = std::get_if<protocol::Disconnected>(&got)) {
       if (Peer* p = find(d->peer)) {
-        // The socket cannot tell a dead process from a dead link: both end in
-        // silence past the heartbeat timeout (or a closed connection).
         char silent[32];
         std::snprintf(silent, sizeof silent, "%g", heartbeat_timeout_s_);
-        abort_run("lost participant " + describe(*p) + ": its connection was lost (its process ended or was killed, " +
-                  "or the network to it failed: no heartbeat for " + silent + " s)");
+        abort_lost(*p, std::string("no heartbeat for ") + silent + " s");
       }
       continue;
     }
@@ -253,7 +265,10 @@ void CouplingServer::stop_all(const std::string& reason) {
     }
     if (auto* d = std::get_if<protocol::Disconnected>(&got)) {
       Peer* p = find(d->peer);
-      if (p && p->summary_json.empty()) abort_run("lost participant " + describe(*p) + " while stopping");
+      if (p && p->summary_json.empty()) {
+        p->lost = true;
+        abort_run("lost participant " + describe(*p) + " while stopping");
+      }
       continue;
     }
     auto& in = std::get<protocol::Incoming>(got);

@@ -41,6 +41,7 @@ class CouplingServer {
     bool has_state = false;
     wire::State state;
     std::string summary_json;
+    bool lost = false;  // its connection closed: abort_run neither tells it nor waits for it
   };
 
   static const std::vector<std::string>& history_columns();  // coupler_history's, in row order
@@ -53,10 +54,12 @@ class CouplingServer {
   void apply_support_reactions(const Peer* sph, double window);
   void send_support_planes(const Peer* sph, const Peer* fem, wire::Advance& to_sph);
   void stop_all(const std::string& reason);
-  // Sends Error(reason) to every participant that joined, waits (2 s at
-  // most) until they and `refused` (a peer just answered with an Error, or
+  // Sends Error(reason) to every participant that joined and is not lost,
+  // waits (2 s at most) until they and `refused` (a peer just answered with an Error, or
   // empty) have hung up, so that the message is read, and throws RunAborted.
   [[noreturn]] void abort_run(const std::string& reason, const std::string& refused = "");
+  // abort_run for a participant whose connection is gone, with what showed it.
+  [[noreturn]] void abort_lost(Peer& p, const std::string& evidence);
   void handle_stray(const protocol::Incoming& in);
   // Error{origin "coupler", reason} to `peer`; false when it is gone.
   bool send_error(const std::string& peer, const std::string& reason);

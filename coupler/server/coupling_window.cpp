@@ -151,7 +151,7 @@ void CouplingServer::run_window() {
     try {
       channel_->send(peer->id, *message);
     } catch (const protocol::PeerLost& l) {
-      abort_run("lost participant " + describe(*peer) + ": its connection closed (" + l.what() + ")");
+      abort_lost(*peer, l.what());
     }
   }
 

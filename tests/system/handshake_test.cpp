@@ -30,8 +30,8 @@ const char* kCoupled = "end_time: 1e-7\ncoupling { join_timeout: 20 }\n"
 class CouplerProcess {
  public:
   CouplerProcess(const std::string& name, int port, const char* text = kFemOnly)
-      : endpoint_("tcp://127.0.0.1:" + std::to_string(port)) {
-    const std::string out = fresh_out_dir(name);
+      : endpoint_("tcp://127.0.0.1:" + std::to_string(port)), out_(fresh_out_dir(name)) {
+    const std::string& out = out_;
     const std::string case_file = out + "/case.textproto";
     std::ofstream(case_file) << text;
     pid_ = fork();
@@ -48,6 +48,7 @@ class CouplerProcess {
     waitpid(pid_, nullptr, 0);
   }
   const std::string& endpoint() const { return endpoint_; }
+  const std::string& out() const { return out_; }
   /// The coupler's exit code once it has exited within `limit`, -1 if it is still running.
   int exit_code_within(std::chrono::milliseconds limit) {
     const auto deadline = std::chrono::steady_clock::now() + limit;
@@ -63,7 +64,7 @@ class CouplerProcess {
   }
 
  private:
-  std::string endpoint_;
+  std::string endpoint_, out_;
   pid_t pid_;
 };
 
@@ -155,6 +156,27 @@ TEST(Handshake, ARefusedParticipantEndsTheRunForAllWithinTwoSeconds) {
   }
   EXPECT_EQ(coupler.exit_code_within(3s), 1);
   EXPECT_LT(std::chrono::steady_clock::now() - refused_at, 3s);
+}
+
+// A participant that has joined and then cannot go on (a case it cannot
+// use) sends an Error while the coupler still waits for the others: the
+// run ends with its reason, not as a lost connection when it hangs up.
+TEST(Handshake, AJoinedParticipantsErrorBeforeTheRunStartsEndsItWithItsReason) {
+  CouplerProcess coupler("handshake_error_while_joining", 25127, kCoupled);
+  protocol::ParticipantChannel plate(coupler.endpoint(), "plate", {});
+  wire::Envelope h = hello(1, wire::SURFACE);
+  h.mutable_hello()->set_name("plate");
+  plate.send(h, 10s);
+  ASSERT_TRUE(plate.receive(10s).has_welcome());
+  wire::Envelope e;
+  e.mutable_error()->set_origin("plate");
+  e.mutable_error()->set_reason("the case's fem section has no box mesh");
+  plate.send(e, 10s);
+  EXPECT_EQ(coupler.exit_code_within(3s), 1);
+  const std::string summary = read_text(coupler.out() + "/coupler_summary.json");
+  EXPECT_NE(summary.find("participant 'plate' (surface) failed: the case's fem section has no box mesh"),
+            std::string::npos)
+      << summary;
 }
 
 // Two participants with one name: the second is heard (each connection has
