@@ -14,6 +14,7 @@ spread reaction, the artificial viscosity and the target model, each through
 Sample runs:
     scripts/stability_matrix.py                     # every row, about 20 minutes on 2 cores
     scripts/stability_matrix.py --only "SPH CFL"    # the rows of the axes whose name holds the text
+    scripts/stability_matrix.py --case awjm_coarse_100MPa  # the rows of one case
     scripts/stability_matrix.py --list              # the rows, without running them
 
 Outputs: OUT/stability.csv and OUT/stability.md (default OUT: out/stability),
@@ -142,8 +143,11 @@ def awjm_rows():
     grains("SPH CFL", "0.5", [(r"cfl: 0\.2", "cfl: 0.5")])
     grains("solid damping ratio", "1", [(r"penalty_scale: 0\.1", "penalty_scale: 0.1 solid_damping_ratio: 1")])
     grains("spread reaction", "off", [(r"penalty_scale: 0\.1", "penalty_scale: 0.1 spread_reaction: false")])
-    grains("artificial viscosity", "alpha 0.1", [
-        (r"alpha: 1\.0 beta: 2\.0 \}", "alpha: 0.1 beta: 0 density_diffusion: 0.1 }\n  water { pressure_cutoff: 0 }")])
+    # The case's low-dissipation jet against the viscous one it replaced, and
+    # without the surface support that its alpha needs (refused).
+    grains("artificial viscosity", "alpha 1, beta 2", [
+        (r"alpha: 0\.05 beta: 0 density_diffusion: 0\.1 shifting: 2", "alpha: 1.0 beta: 2.0")])
+    grains("surface support", "off", [(r"surface_support: true", "surface_support: false")])
     grains("target model", "Johnson-Cook", [(r"  plastic \{ \}", "  johnson_cook { }")])
     return rows
 
@@ -264,14 +268,15 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", default=os.path.join(ROOT, "out", "stability"))
     parser.add_argument("--only", default="", help="run only the rows of the axes whose name contains this text")
+    parser.add_argument("--case", default="", help="run only the rows of this case (jet_on_plate, awjm_coarse_100MPa)")
     parser.add_argument("--list", action="store_true", help="list the rows and exit")
     parser.add_argument("--docs", action="store_true", help="write the table into docs/stability.md and .csv")
     args = parser.parse_args()
     rows = [("jet_on_plate",) + r for r in jet_rows()] + [("awjm_coarse_100MPa",) + r for r in awjm_rows()]
-    if args.only:
-        rows = [r for r in rows if args.only in r[1]]
+    if args.only or args.case:
+        rows = [r for r in rows if args.only in r[1] and (not args.case or r[0] == args.case)]
         if not rows:
-            print(f"stability_matrix: no rows on axis {args.only!r}", file=sys.stderr)
+            print(f"stability_matrix: no rows on axis {args.only!r} of case {args.case!r}", file=sys.stderr)
             return 2
     if args.list:
         for case_name, axis, label, _, _ in rows:

@@ -466,6 +466,15 @@ TEST(PenaltyContact, OverAConvexRidgeTheGapIsTheDistanceToTheRidge) {
   EXPECT_LE((particle_force(r2, 0) - expected2).norm(), 1e-9 * expected2.norm());
 }
 
+// One particle at rest over flat_square_face at height z, with an id so
+// that the contact follows it from window to window.
+ParticleInterface tracked_particle_at_rest(double z, double mass, double radius) {
+  ParticleInterface particle;
+  add_particle(particle, {0.1, 0.2, z}, Eigen::Vector3d::Zero(), mass, radius);
+  particle.id = {7};
+  return particle;
+}
+
 TEST(PenaltyContact, APenetrationThatAppearsFasterThanTheParticleApproachesIsIgnored) {
   // Reference: LS-DYNA's IGNORE option for initial penetrations (Theory
   // Manual, contact chapter): a particle found inside without having
@@ -477,9 +486,7 @@ TEST(PenaltyContact, APenetrationThatAppearsFasterThanTheParticleApproachesIsIgn
   const double radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4, depth = 0.6 * radius;
   const double allowance = 1e-3 * radius;
   const SurfaceInterface surface = flat_square_face(1.0);
-  ParticleInterface particle;
-  add_particle(particle, {0.1, 0.2, radius - depth}, Eigen::Vector3d::Zero(), mass, radius);
-  particle.id = {7};
+  ParticleInterface particle = tracked_particle_at_rest(radius - depth, mass, radius);
   PenaltyContact contact;
   const double k = scale * mass / (window * window);
   auto force = [&] { return contact.compute(particle, surface, {scale, 0.0, 0.0}, window).particle_fz[0]; };
@@ -586,9 +593,7 @@ TEST(PenaltyContact, APenetrationThatAppearsWithoutErosionIsResistedAndWithErosi
   const double radius = 0.05, mass = 1e-3, scale = 0.1, window = 1e-4;
   const double allowance = 1e-3 * radius, start = 0.1 * radius, jump = 0.2 * radius;
   SurfaceInterface surface = flat_square_face(1.0);
-  ParticleInterface particle;
-  add_particle(particle, {0.1, 0.2, radius - allowance}, Eigen::Vector3d::Zero(), mass, radius);
-  particle.id = {7};
+  ParticleInterface particle = tracked_particle_at_rest(radius - allowance, mass, radius);
   PenaltyContact contact;
   const double k = scale * mass / (window * window);
   auto force = [&] { return contact.compute(particle, surface, {scale, 0.0, 0.0}, window).particle_fz[0]; };
