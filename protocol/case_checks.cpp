@@ -21,10 +21,17 @@ void check_coupled_jet(const Checker& k, const Scope& top) {
   const bool ordered = c.coupling().contact().surface_support() && c.sph().numerics().shifting() >= kMinShiftingForLowAlpha;
   const double floor = ordered ? kMinCoupledAlphaShifted : kMinCoupledAlpha;
   if (alpha < floor) {
+    // The fields that lower the floor, with their lines where the case sets
+    // them: a changed one is named where it was changed.
+    Scope contact = k.child(k.child(top, "coupling", false), "contact", false);
+    auto at = [&](const Scope& s, const char* field) {
+      return k.has(s, field) ? ", line " + std::to_string(k.line_of(s, field)) : std::string();
+    };
     k.fail(k.has(numerics, "alpha") ? k.line_of(numerics, "alpha") : numerics.line, k.dotted(numerics, "alpha"),
            show(alpha),
            "out of range for a jet on a target: it must be at least " + show(floor) +
-               (ordered ? "" : " (0.05 with coupling.contact.surface_support and sph.numerics.shifting >= 1)") +
+               (ordered ? "" : " (0.05 with coupling.contact.surface_support" + at(contact, "surface_support") +
+                                   "; and sph.numerics.shifting >= 1" + at(numerics, "shifting") + ")") +
                "; below, the water's first layer on the contact is left undamped and the steady force is 3.5 to "
                "7.4 % too high at 0.01 (docs/stability.md)");
   }

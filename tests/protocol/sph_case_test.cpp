@@ -85,7 +85,7 @@ coupling { contact { surface_support: true } }
                  "sph.numerics.alpha = 0.04: out of range for a jet on a target: it must be at least 0.05;");
   expect_refused(replace(coupled, "surface_support: true", "surface_support: false"), "4:",
                  "sph.numerics.alpha = 0.05: out of range for a jet on a target: it must be at least 0.1 (0.05 with "
-                 "coupling.contact.surface_support and sph.numerics.shifting >= 1)");
+                 "coupling.contact.surface_support, line 8; and sph.numerics.shifting >= 1, line 4)");
   expect_refused(replace(coupled, "shifting: 2", "shifting: 0.5"), "4:", "it must be at least 0.1 (0.05 with");
   // Above 2 a jet on a wall pushes too hard (+3.3 % at 3; docs/cases.md).
   expect_refused(replace(coupled, "shifting: 2", "shifting: 3"), "4:", "sph.numerics.shifting = 3: out of range");

@@ -2,10 +2,14 @@
 // process alive): every process exits non-zero within 10 s, the coupler and
 // the other solver naming the lost participant, the cut-off solver naming the
 // coupler it lost, each saying the connection was lost (docs/protocol.md,
-// "Transport": heartbeats of 1 s, a peer silent for 5 of them is lost).
+// "Transport": heartbeats of 1 s, a peer silent for 5 of them is lost), and
+// every HDF5 snapshot the solvers wrote opens.
 #include <gtest/gtest.h>
 
+#include <hdf5.h>
+
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <regex>
 #include <thread>
@@ -90,6 +94,18 @@ TEST_P(LinkCut, EveryProcessStopsWithinTenSecondsNamingTheLostPeer) {
   EXPECT_NE(cut_off->log().find("lost the connection to the coupler at " + endpoint), std::string::npos)
       << cut_off->log();
   EXPECT_NE(other->log().find(lost + ": its connection was lost"), std::string::npos) << other->log();
+
+  for (const std::string& folder : {spread.folder_of_sph, spread.folder_of_fem}) {
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(folder)) {
+      if (e.path().extension() != ".h5") continue;
+      const hid_t f = H5Fopen(e.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+      EXPECT_GE(f, 0) << e.path() << " does not open";
+      if (f >= 0) H5Fclose(f);
+      ++files;
+    }
+    EXPECT_GE(files, 1) << "no snapshot in " << folder;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(MultiHost, LinkCut,

@@ -6,7 +6,8 @@
 //
 // Reference: steady momentum balance of a jet turned 90 degrees by a flat wall,
 // F = m_dot v = rho A v^2, exact for steady flow whatever the wall's stiffness
-// (a rigid wall included). Tolerance: 5 %, as JetOnPlate (the bound).
+// (a rigid wall included). Tolerance: 3 %, the bound set for a second
+// implementation of the surface role (JetOnPlate's is 5 %).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +20,7 @@
 namespace awj::system_test {
 namespace {
 
-constexpr double kTolerance = 0.05;
+constexpr double kTolerance = 0.03;
 
 TEST(PythonRigidPlate, UnderTheSphSolverTheSteadyNormalForceEqualsMomentumFluxRhoAV2) {
   const std::string original = source_path("cases/jet_on_plate.textproto");

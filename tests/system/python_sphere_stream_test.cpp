@@ -7,8 +7,8 @@
 // Reference: the contact's forces on a particle and on the nodes under it
 // sum to zero, and both sides hold them over the same window; the spheres
 // feel nothing else, and the plate's element forces sum to zero.
-// Tolerance 1e-9 of the spheres' initial momentum, as CoupledMomentum: the
-// spheres' update is exact for a constant force, so what is left is the
+// Tolerance 1e-12 of the spheres' initial momentum: the spheres' update is
+// exact for a constant force, so what is left is the
 // round-off (1e-16 relative each) of sums of a few hundred forces over tens
 // of windows: 2e-15 measured. A 0.1 % error in the spheres' velocity update
 // shows as 2e-3.
@@ -21,7 +21,7 @@
 namespace awj::system_test {
 namespace {
 
-constexpr double kRelativeTolerance = 1e-9;
+constexpr double kRelativeTolerance = 1e-12;
 
 TEST(PythonSphereStream, AgainstTheFemSolverTheImpulseTheSpheresLostIsTheImpulseThePlateReceived) {
   const std::string out = fresh_out_dir("python_sphere_stream");
