@@ -32,6 +32,17 @@ inline SurfaceInterface make_grid_surface(int nx, int ny, double spacing, double
   return s;
 }
 
+// A surface node at rest at x.
+inline void add_node(SurfaceInterface& s, const Eigen::Vector3d& x, double mass) {
+  s.x.push_back(x.x());
+  s.y.push_back(x.y());
+  s.z.push_back(x.z());
+  s.vx.push_back(0.0);
+  s.vy.push_back(0.0);
+  s.vz.push_back(0.0);
+  s.mass.push_back(mass);
+}
+
 inline void add_particle(ParticleInterface& p, const Eigen::Vector3d& x, const Eigen::Vector3d& v, double mass,
                          double radius) {
   p.x.push_back(x.x());

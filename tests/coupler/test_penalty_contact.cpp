@@ -24,15 +24,7 @@ using testing::make_particles_over_grid;
 SurfaceInterface flat_square_face(double node_mass) {
   SurfaceInterface s;
   const double corner_x[4] = {-1, 1, 1, -1}, corner_y[4] = {-1, -1, 1, 1};
-  for (int a = 0; a < 4; ++a) {
-    s.x.push_back(corner_x[a]);
-    s.y.push_back(corner_y[a]);
-    s.z.push_back(0.0);
-    s.vx.push_back(0.0);
-    s.vy.push_back(0.0);
-    s.vz.push_back(0.0);
-    s.mass.push_back(node_mass);
-  }
+  for (int a = 0; a < 4; ++a) testing::add_node(s, {corner_x[a], corner_y[a], 0.0}, node_mass);
   s.faces.push_back({0, 1, 2, 3});
   return s;
 }
@@ -550,15 +542,7 @@ TEST(PenaltyContact, BeforeAThinWallTheNearFacePushesNotTheFarOne) {
 SurfaceInterface convex_edge() {
   SurfaceInterface s;
   const double xs[6] = {-1, 0, 0, -1, 0, 0}, ys[6] = {-1, -1, 1, 1, -1, 1}, zs[6] = {0, 0, 0, 0, -1, -1};
-  for (int a = 0; a < 6; ++a) {
-    s.x.push_back(xs[a]);
-    s.y.push_back(ys[a]);
-    s.z.push_back(zs[a]);
-    s.vx.push_back(0.0);
-    s.vy.push_back(0.0);
-    s.vz.push_back(0.0);
-    s.mass.push_back(1.0);
-  }
+  for (int a = 0; a < 6; ++a) testing::add_node(s, {xs[a], ys[a], zs[a]}, 1.0);
   s.faces.push_back({0, 1, 2, 3});  // top, normal +z
   s.faces.push_back({4, 5, 2, 1});  // side, normal +x
   return s;

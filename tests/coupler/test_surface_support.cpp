@@ -68,15 +68,7 @@ SurfaceInterface kinked_surface(double degrees) {
   SurfaceInterface k;
   const double xs[3] = {0.0, kSide, kSide * (1.0 + c)}, zs[3] = {0.0, 0.0, kSide * s};
   for (int i = 0; i < 3; ++i)
-    for (const double y : {0.0, kSide}) {
-      k.x.push_back(xs[i]);
-      k.y.push_back(y);
-      k.z.push_back(zs[i]);
-      k.vx.push_back(0.0);
-      k.vy.push_back(0.0);
-      k.vz.push_back(0.0);
-      k.mass.push_back(1e-3);
-    }
+    for (const double y : {0.0, kSide}) testing::add_node(k, {xs[i], y, zs[i]}, 1e-3);
   // Nodes 2 i (y = 0) and 2 i + 1 (y = kSide); counter-clockwise from above.
   k.faces.push_back({0, 2, 3, 1});
   k.faces.push_back({2, 4, 5, 3});

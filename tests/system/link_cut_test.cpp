@@ -6,10 +6,7 @@
 // every HDF5 snapshot the solvers wrote opens.
 #include <gtest/gtest.h>
 
-#include <hdf5.h>
-
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <regex>
 #include <thread>
@@ -96,15 +93,9 @@ TEST_P(LinkCut, EveryProcessStopsWithinTenSecondsNamingTheLostPeer) {
   EXPECT_NE(other->log().find(lost + ": its connection was lost"), std::string::npos) << other->log();
 
   for (const std::string& folder : {spread.folder_of_sph, spread.folder_of_fem}) {
-    int files = 0;
-    for (const auto& e : std::filesystem::directory_iterator(folder)) {
-      if (e.path().extension() != ".h5") continue;
-      const hid_t f = H5Fopen(e.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-      EXPECT_GE(f, 0) << e.path() << " does not open";
-      if (f >= 0) H5Fclose(f);
-      ++files;
-    }
-    EXPECT_GE(files, 1) << "no snapshot in " << folder;
+    const Hdf5Files files = check_hdf5_files(folder);
+    EXPECT_TRUE(files.unreadable.empty()) << files.unreadable.front() << " does not open";
+    EXPECT_GE(files.count, 1) << "no snapshot in " << folder;
   }
 }
 

@@ -2,7 +2,6 @@
 // within 5 s, with a message naming the lost participant, and every HDF5 file
 // written so far opens.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -85,15 +84,9 @@ TEST(LostParticipant, KilledSolverStopsTheOthersWithinSecondsAndLeavesReadableFi
   EXPECT_NE(fem_log.find("lost participant 'sph_solver'"), std::string::npos) << fem_log;
   EXPECT_NE(read_text(out + "/fem_solver_summary.json").find("\"ok\": false"), std::string::npos);
 
-  int files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(out)) {
-    if (e.path().extension() != ".h5") continue;
-    const hid_t f = H5Fopen(e.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    EXPECT_GE(f, 0) << e.path() << " does not open";
-    if (f >= 0) H5Fclose(f);
-    ++files;
-  }
-  EXPECT_GE(files, 5);
+  const Hdf5Files files = check_hdf5_files(out);
+  EXPECT_TRUE(files.unreadable.empty()) << files.unreadable.front() << " does not open";
+  EXPECT_GE(files.count, 5);
 }
 
 }  // namespace

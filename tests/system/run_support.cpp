@@ -78,6 +78,18 @@ std::vector<double> json_numbers(const std::string& path, const std::string& key
   return out;
 }
 
+Hdf5Files check_hdf5_files(const std::string& dir) {
+  Hdf5Files files;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".h5") continue;
+    ++files.count;
+    const hid_t f = H5Fopen(e.path().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) files.unreadable.push_back(e.path().string());
+    else H5Fclose(f);
+  }
+  return files;
+}
+
 Snapshot read_snapshot(const std::string& path, const std::vector<std::string>& fields) {
   Snapshot s;
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);

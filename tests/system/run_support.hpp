@@ -34,6 +34,13 @@ struct Snapshot {
   std::map<std::string, std::vector<double>> field;
 };
 Snapshot read_snapshot(const std::string& path, const std::vector<std::string>& fields);
+/// The .h5 files in dir, and which of them HDF5 cannot open (a file a
+/// killed process left half written).
+struct Hdf5Files {
+  int count = 0;
+  std::vector<std::string> unreadable;
+};
+Hdf5Files check_hdf5_files(const std::string& dir);
 /// Every <prefix>_NNNNNN.h5 in dir, in time order.
 std::vector<Snapshot> read_snapshots(const std::string& dir, const std::string& prefix,
                                      const std::vector<std::string>& fields);
