@@ -125,6 +125,7 @@ def write_json(path, data):
 def run(role, name, endpoint, join_timeout, out_dir, model):
     """The whole protocol; returns the exit code (0 done, 1 failure, 2 endpoint or case refused)."""
     section = {wire.PARTICLES: "particles_case", wire.SURFACE: "surface_case"}[role]
+    entries = {wire.PARTICLES: "particles", wire.SURFACE: "surface"}[role]  # the State's part for our role
     os.makedirs(out_dir, exist_ok=True)
     try:
         channel = _Channel(endpoint, name)
@@ -160,6 +161,11 @@ def run(role, name, endpoint, join_timeout, out_dir, model):
             e = channel.receive(ADVANCE_TIMEOUT_S)
             kind = e.WhichOneof("body")
             if kind == "advance":
+                # One force per entry of our last State, in its order (docs/protocol.md, "Roles").
+                sent = len(getattr(out.state, entries).position) // 3
+                if len(e.advance.force) != 3 * sent:
+                    raise Failure(f"Advance {e.advance.window} has {len(e.advance.force)} force values, expected "
+                                  f"{3 * sent} (3 per entry of our last State)")
                 t0 = time.monotonic()
                 state = model.advance(e.advance)
                 state.compute_seconds = time.monotonic() - t0

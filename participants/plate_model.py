@@ -81,9 +81,6 @@ class RigidPlate:
         return self._state(0.0, welcome.region, True)
 
     def advance(self, advance):
-        if len(advance.force) != 3 * len(self.sent):
-            raise ValueError(f"Advance {advance.window} has {len(advance.force)} force values, expected "
-                             f"{3 * len(self.sent)} (3 per node of our last State)")
         f = [sum(advance.force[k::3]) for k in range(3)]
         dt = advance.window_end - advance.window_start
         for k in range(3):

@@ -31,8 +31,8 @@ def parse(argv):
     args = p.parse_args(argv)
     command_line.check_common(p, args)
     try:
-        args.extent = _floats(args.extent, 4, "--extent") if args.extent else None
-        args.cells = _ints(args.cells, 2, "--cells") if args.cells else None
+        args.extent = _numbers(args.extent, 4, "--extent", float) if args.extent else None
+        args.cells = _numbers(args.cells, 2, "--cells", int) if args.cells else None
     except ValueError as error:
         p.error(str(error))
     if args.extent and (args.extent[0] >= args.extent[1] or args.extent[2] >= args.extent[3]):
@@ -46,23 +46,15 @@ def parse(argv):
     return args
 
 
-def _floats(text, count, option):
+def _numbers(text, count, option, kind):
+    """`count` comma-separated values of `kind` (float: finite ones)."""
     try:
-        values = [float(v) for v in text.split(",")]
+        values = [kind(v) for v in text.split(",")]
     except ValueError:
         values = []
     if len(values) != count or not all(math.isfinite(v) for v in values):
-        raise ValueError(f"{option} {text}: expected {count} finite numbers separated by commas")
-    return values
-
-
-def _ints(text, count, option):
-    try:
-        values = [int(v) for v in text.split(",")]
-    except ValueError:
-        values = []
-    if len(values) != count:
-        raise ValueError(f"{option} {text}: expected {count} whole numbers separated by commas")
+        what = "finite numbers" if kind is float else "whole numbers"
+        raise ValueError(f"{option} {text}: expected {count} {what} separated by commas")
     return values
 
 

@@ -92,9 +92,6 @@ class SphereStream:
         return self._state(0.0, welcome.region, True)
 
     def advance(self, advance):
-        if len(advance.force) != 3 * len(self.sent):
-            raise ValueError(f"Advance {advance.window} has {len(advance.force)} force values, expected "
-                             f"{3 * len(self.sent)} (3 per particle of our last State)")
         dt = advance.window_end - advance.window_start
         pushed = {i: advance.force[3 * k:3 * k + 3] for k, i in enumerate(self.sent)}
         for i, (x, v) in enumerate(zip(self.x, self.v)):

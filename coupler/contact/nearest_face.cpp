@@ -20,9 +20,9 @@ SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, 
     if (projection.normal.squaredNorm() == 0.0) continue;  // degenerate face
     const double d = projection.signed_distance;
     const Eigen::Vector3d offset = p - projection.point;
-    const double unsigned_distance = projection.inside ? std::abs(d) : offset.norm();
-    if (unsigned_distance < nearest || (unsigned_distance == nearest && face < nearest_face)) {
-      nearest = unsigned_distance;
+    const double distance_to_face = unsigned_distance(projection, p);
+    if (distance_to_face < nearest || (distance_to_face == nearest && face < nearest_face)) {
+      nearest = distance_to_face;
       nearest_inside = projection.inside && d < 0.0;
       nearest_face = face;
     }

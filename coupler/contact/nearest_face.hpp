@@ -3,6 +3,8 @@
 // surface point, on which side of the surface the particle's centre lies and
 // how deep. Shared by the penalty contact and the surface support.
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "coupler/contact/bilinear_quad.hpp"
@@ -18,6 +20,12 @@ inline QuadCorners face_corners(const SurfaceInterface& s, int face) {
   const auto& nodes = s.faces[face];
   return {node_position(s, nodes[0]), node_position(s, nodes[1]), node_position(s, nodes[2]),
           node_position(s, nodes[3])};
+}
+
+// Distance from p to a face: along the normal where p projects into it, to
+// the clamped edge or corner point where it does not.
+inline double unsigned_distance(const QuadProjection& q, const Eigen::Vector3d& p) {
+  return q.inside ? std::abs(q.signed_distance) : (p - q.point).norm();
 }
 
 // The master segment a slave node is tested against: its projection, the

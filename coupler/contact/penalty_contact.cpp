@@ -54,9 +54,8 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
   validate_window(window);
 
   resize_buffers(particles.size(), surface.node_count());
-  surface_changed_ = first_window_ || surface.face_revision != last_revision_;
+  surface_changed_ = last_revision_ != surface.face_revision;  // also true in the first window
   last_revision_ = surface.face_revision;
-  first_window_ = false;
   predict_mid_window(particles, window, predicted_particles_);
   predict_mid_window(surface, window, predicted_surface_);
   double max_radius = 0.0;

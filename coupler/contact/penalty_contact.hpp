@@ -4,6 +4,7 @@
 // slave nodes, the target's exterior quads the master segments.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "coupler/contact/contact_result.hpp"
@@ -73,8 +74,8 @@ class PenaltyContact {
   // particle in a crease, switching between the faces it touches, or moved
   // by particle shifting, and ignoring each jump let it sink through the
   // crater's floor unresisted.
-  std::uint64_t last_revision_ = 0;
-  bool first_window_ = true, surface_changed_ = true;
+  std::optional<std::uint64_t> last_revision_;
+  bool surface_changed_ = true;
   std::vector<double> penetration_, ignored_, stiffness_;  // per particle of this window
   std::vector<double> stiffness_time_;  // sqrt(mu/k) of its spring, 0: none
   std::vector<double> behind_depth_;    // > r: the centre is this far behind a face

@@ -20,8 +20,7 @@ bool crease_within(const FaceHash& hash, const SurfaceInterface& surface, const 
     if (!hash.inflated_box_contains(face, p)) continue;
     const QuadProjection q = project_onto_bilinear_quad(face_corners(surface, face), p);
     if (q.normal.squaredNorm() == 0.0) continue;  // degenerate face
-    const double distance = q.inside ? std::abs(q.signed_distance) : (p - q.point).norm();
-    if (distance < reach && q.normal.dot(normal) < kCreaseCosine) return true;
+    if (unsigned_distance(q, p) < reach && q.normal.dot(normal) < kCreaseCosine) return true;
   }
   return false;
 }

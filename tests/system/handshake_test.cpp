@@ -68,11 +68,11 @@ class CouplerProcess {
   pid_t pid_;
 };
 
-wire::Envelope hello(unsigned version, wire::Role role) {
+wire::Envelope hello(unsigned version, wire::Role role, const std::string& name = "third_party") {
   wire::Envelope e;
   e.mutable_hello()->set_protocol_version(version);
   e.mutable_hello()->set_role(role);
-  e.mutable_hello()->set_name("third_party");
+  e.mutable_hello()->set_name(name);
   return e;
 }
 
@@ -139,9 +139,7 @@ TEST(Handshake, ARefusedParticipantEndsTheRunForAllWithinTwoSeconds) {
   plate.send(hello(1, wire::SURFACE), 10s);
   ASSERT_TRUE(plate.receive(10s).has_welcome());
   protocol::ParticipantChannel wrong(coupler.endpoint(), "wrong", {});
-  wire::Envelope h = hello(1, wire::SURFACE);
-  h.mutable_hello()->set_name("wrong");
-  wrong.send(h, 10s);
+  wrong.send(hello(1, wire::SURFACE, "wrong"), 10s);
   const auto refused_at = std::chrono::steady_clock::now();
   const wire::Envelope answer = wrong.receive(10s);
   ASSERT_TRUE(answer.has_error());
@@ -164,9 +162,7 @@ TEST(Handshake, ARefusedParticipantEndsTheRunForAllWithinTwoSeconds) {
 TEST(Handshake, AJoinedParticipantsErrorBeforeTheRunStartsEndsItWithItsReason) {
   CouplerProcess coupler("handshake_error_while_joining", 25127, kCoupled);
   protocol::ParticipantChannel plate(coupler.endpoint(), "plate", {});
-  wire::Envelope h = hello(1, wire::SURFACE);
-  h.mutable_hello()->set_name("plate");
-  plate.send(h, 10s);
+  plate.send(hello(1, wire::SURFACE, "plate"), 10s);
   ASSERT_TRUE(plate.receive(10s).has_welcome());
   wire::Envelope e;
   e.mutable_error()->set_origin("plate");
@@ -185,13 +181,10 @@ TEST(Handshake, AJoinedParticipantsErrorBeforeTheRunStartsEndsItWithItsReason) {
 TEST(Handshake, ASecondParticipantWithATakenNameIsRefusedByName) {
   CouplerProcess coupler("handshake_taken_name", 25124, kCoupled);
   protocol::ParticipantChannel first(coupler.endpoint(), "twin", {});
-  wire::Envelope h = hello(1, wire::SURFACE);
-  h.mutable_hello()->set_name("twin");
-  first.send(h, 10s);
+  first.send(hello(1, wire::SURFACE, "twin"), 10s);
   ASSERT_TRUE(first.receive(10s).has_welcome());
   protocol::ParticipantChannel second(coupler.endpoint(), "twin", {});
-  h.mutable_hello()->set_role(wire::PARTICLES);
-  second.send(h, 10s);
+  second.send(hello(1, wire::PARTICLES, "twin"), 10s);
   const wire::Envelope answer = second.receive(10s);
   ASSERT_TRUE(answer.has_error());
   EXPECT_NE(answer.error().reason().find("a participant named 'twin' has already joined"), std::string::npos)
