@@ -20,6 +20,8 @@ add_library(fem_physics STATIC
   solver_accounts.cpp
   solver_dashpots.cpp
   solver_erosion.cpp
+  solver_time_levels.cpp
+  time_levels.cpp
 )
 target_include_directories(fem_physics PUBLIC ${PROJECT_SOURCE_DIR})
 # The SIMD element loop keeps the scalar formulas' arithmetic exactly (no

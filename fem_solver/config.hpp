@@ -159,6 +159,11 @@ struct Config {
   bool full_integration = false;
   std::vector<Box> full_integration_regions;
   double time_step_scale = 0.9;        // fraction of the element critical step
+  // Mixed time integration (time_levels.hpp): each element updated at its
+  // own stable step rounded down to 2^k fine steps, k <= max_time_level
+  // (at most kMaxTimeLevel); 0: every element at every step (single rate).
+  // Not with walls.
+  int max_time_level = 0;
   // Where the output measures the depth of penetration (penetration.hpp);
   // none: no depth output. The solver itself does not use it.
   std::optional<PenetrationProbe> penetration;

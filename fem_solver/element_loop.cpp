@@ -16,16 +16,18 @@ using lanes::LaneTensor;
 using lanes::Model;
 using lanes::W;
 
-// Elements first .. first + W - 1 (those below in.count).
+// Elements first .. first + W - 1 (those below in.count), or those of
+// in.selected at these positions.
 AWJ_LANE_CLONES
 void element_batch(const ElementLoopInput& in, ElementState& st, double* force_out, int first, ElementLoopTotals& t) {
   int elem[W];
   bool live[W];
   int live_count = 0;
   for (int l = 0; l < W; ++l) {
-    const int e = first + l;
-    elem[l] = std::min(e, in.count - 1);  // a short last batch repeats its last element, unused
-    live[l] = e < in.count && st.eroded[e] == 0 && (in.skip == nullptr || in.skip[e] == 0);
+    const int k = std::min(first + l, in.count - 1);  // a short last batch repeats its last element, unused
+    const int e = in.selected ? in.selected[k] : k;
+    elem[l] = e;
+    live[l] = first + l < in.count && st.eroded[e] == 0 && (in.skip == nullptr || in.skip[e] == 0);
     live_count += live[l];
   }
   if (live_count == 0) return;  // eroded elements: their force slots stay zero

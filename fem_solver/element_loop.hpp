@@ -36,6 +36,10 @@ struct ElementLoopInput {
   // Elements with skip[e] != 0 are left alone (the fully integrated ones,
   // selective_reduced_hex.hpp); nullptr: none.
   const unsigned char* skip = nullptr;
+  // When set, the loop runs over the elements selected[0 .. count - 1]
+  // instead of 0 .. count - 1 (one time level of the mixed time
+  // integration, time_levels.hpp).
+  const int* selected = nullptr;
 };
 
 struct ElementLoopTotals {

@@ -132,8 +132,8 @@ AWJ_LANE_INLINE void point_update_lanes(const ElementLoopInput& in, const double
 
 // The selected elements first .. first + W - 1 (those below count).
 AWJ_LANE_CLONES
-void selective_reduced_batch(const ElementLoopInput& in, const int* selected, int count, int first, ElementState& st,
-                             GaussPointState& gp, double* force, ElementLoopTotals& t) {
+void selective_reduced_batch(const ElementLoopInput& in, const int* selected, const int* blocks, int count, int first,
+                             ElementState& st, GaussPointState& gp, double* force, ElementLoopTotals& t) {
   int elem[W];
   std::size_t base[W];
   bool live[W];
@@ -141,7 +141,7 @@ void selective_reduced_batch(const ElementLoopInput& in, const int* selected, in
   for (int l = 0; l < W; ++l) {
     const int k = std::min(first + l, count - 1);  // a short last batch repeats its last element, unused
     elem[l] = selected[k];
-    base[l] = static_cast<std::size_t>(k) * kGaussPoints;
+    base[l] = static_cast<std::size_t>(blocks ? blocks[k] : k) * kGaussPoints;
     live[l] = first + l < count && st.eroded[elem[l]] == 0;
     live_count += live[l];
   }
@@ -310,11 +310,12 @@ bool hex_point_gradients(const HexVectors& p, HexPointGradients& out) {
 }
 
 ElementLoopTotals selective_reduced_loop(const ElementLoopInput& in, const int* selected, int count,
-                                         ElementState& state, GaussPointState& points, double* force) {
+                                         ElementState& state, GaussPointState& points, double* force,
+                                         const int* blocks) {
   const int batches = (count + W - 1) / W;
   ElementLoopTotals totals;
 #pragma omp parallel for reduction(merge_totals : totals) schedule(static) if (count >= kMinParallelLoop / kGaussPoints)
-  for (int b = 0; b < batches; ++b) selective_reduced_batch(in, selected, count, b * W, state, points, force, totals);
+  for (int b = 0; b < batches; ++b) selective_reduced_batch(in, selected, blocks, count, b * W, state, points, force, totals);
   return totals;
 }
 

@@ -61,10 +61,12 @@ struct HexPointGradients {
 bool hex_point_gradients(const HexVectors& p, HexPointGradients& out);
 
 // The element loop of element_loop.hpp for the elements selected[0 ..
-// count - 1] (the others are left alone), the k-th with the points 8 k ..
-// 8 k + 7: same inputs, outputs and totals, the hourglass work zero. Threads
-// take whole elements; nothing is allocated.
+// count - 1] (the others are left alone; in.selected is not used), the k-th
+// with the points 8 b .. 8 b + 7, b = blocks[k] (k where blocks is null):
+// same inputs, outputs and totals, the hourglass work zero. Threads take
+// whole elements; nothing is allocated.
 ElementLoopTotals selective_reduced_loop(const ElementLoopInput& in, const int* selected, int count,
-                                         ElementState& state, GaussPointState& points, double* force);
+                                         ElementState& state, GaussPointState& points, double* force,
+                                         const int* blocks = nullptr);
 
 }  // namespace awj::fem

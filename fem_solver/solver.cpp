@@ -36,6 +36,14 @@ void validate_controls(const Config& c) {
       throw std::invalid_argument("initial_velocity_regions[" + std::to_string(i) +
                                   "]: region must be finite with lo <= hi, velocity finite");
   }
+  if (c.max_time_level < 0 || c.max_time_level > kMaxTimeLevel)
+    throw std::invalid_argument("max_time_level must lie in [0, " + std::to_string(kMaxTimeLevel) + "] (got " +
+                                std::to_string(c.max_time_level) + ")");
+  if (c.max_time_level > 0 && !c.walls.empty())
+    throw std::invalid_argument(
+        "the mixed time integration (max_time_level " + std::to_string(c.max_time_level) +
+        ") does not take rigid walls: their contact needs every node's full step; remove the walls or set "
+        "max_time_level to 0");
   for (std::size_t i = 0; i < c.non_reflecting.size(); ++i) {
     const Box& box = c.non_reflecting[i].region;
     if (!box.lo.allFinite() || !box.hi.allFinite() || (box.lo.array() > box.hi.array()).any())
@@ -204,6 +212,18 @@ Solver::Solver(const Config& config, const Mesh& mesh) : config_(config) {
   index_dashpots();
 
   update_stable_dt();
+  max_level_ = config.max_time_level;
+  if (max_level_ > 0) {
+    const std::size_t block = 3 * static_cast<std::size_t>(num_nodes);
+    level_acc_.assign(max_level_ * block, 0.0);
+    level_start_x_.assign(max_level_ * block, 0.0);
+    mean_velocity_.assign(block, 0.0);
+    node_loaded_.assign(num_nodes, 0);
+    loaded_element_.assign(num_elements, 0);
+    full_block_.assign(num_elements, -1);
+    for (std::size_t b = 0; b < full_elements_.size(); ++b) full_block_[full_elements_[b]] = static_cast<int>(b);
+    assign_levels();
+  }
 }
 
 void Solver::update_stable_dt() {
@@ -271,15 +291,24 @@ int Solver::compute_element_forces(double dt) {
       in.plastic.enabled ? plastic_hardening_modulus(in.plastic, config_.material.young) : 0.0;
   in.johnson_cook = config_.material.johnson_cook;
   in.skip = full_elements_.empty() ? nullptr : one_point_skip_.data();
-  ElementLoopTotals totals = element_loop(in, state_, element_force_.data());
-  if (!full_elements_.empty())
-    totals.add(selective_reduced_loop(in, full_elements_.data(), static_cast<int>(full_elements_.size()), state_,
-                                      points_, element_force_.data()));
+  ElementLoopTotals totals;
+  if (max_level_ > 0) {
+    totals = update_ending_levels(in, dt);
+  } else {
+    totals = element_loop(in, state_, element_force_.data());
+    if (!full_elements_.empty())
+      totals.add(selective_reduced_loop(in, full_elements_.data(), static_cast<int>(full_elements_.size()), state_,
+                                        points_, element_force_.data()));
+    element_updates_ += num_elements() - eroded_elements_;
+  }
   internal_energy_ += totals.internal_work;
   hourglass_energy_ += totals.hourglass_work;
   plastic_work_ += totals.plastic_work;
-  // else every element eroded: keep the last
-  if (std::isfinite(totals.smallest_step)) stable_dt_ = totals.smallest_step;
+  // The fine step every level meets (time_levels.hpp), or the smallest
+  // critical step; else every element eroded: keep the last.
+  const double limit =
+      max_level_ > 0 ? fine_stable_step(state_.critical_step, state_.eroded, element_level_) : totals.smallest_step;
+  if (std::isfinite(limit)) stable_dt_ = limit;
   if (totals.inverted > 0) throw_inverted(totals);
   return totals.failed;
 }
@@ -311,19 +340,38 @@ void Solver::set_prescribed(int node, int component, double velocity) {
   prescribed_.push_back({node, component, velocity});
 }
 
+template <bool Levels>
 double Solver::gather_and_kick(double half) {
   const double* force = element_force_.data();
   const int* offset = node_slot_offset_.data();
   const int* slot = node_slot_.data();
   const unsigned char* live = node_live_.data();
+  const unsigned char* level = element_level_.data();
   Nodes& n = nodes_;
   const int count = n.size();
+  const std::size_t block = 3 * static_cast<std::size_t>(count);
+  // The levels >= 1 whose interval ends at this step, as bits.
+  unsigned ending = 0;
+  if constexpr (Levels)
+    for (int k = 1; k <= max_level_; ++k)
+      if (level_ends(k)) ending |= 1u << k;
   double external_power = 0;
 #pragma omp parallel for reduction(+ : external_power) schedule(static) if (count >= kMinParallelLoop)
   for (int k = 0; k < count; ++k) {
     double fx = 0, fy = 0, fz = 0;
+    [[maybe_unused]] double level_force[kMaxTimeLevel + 1][3] = {};
     for (int s = offset[k]; s < offset[k + 1]; ++s) {
       const double* f = force + 3 * static_cast<std::size_t>(slot[s]);
+      if constexpr (Levels) {
+        // Level 0 at every step; a coarser element's force only when its
+        // interval ends (it is held in level_acc_ in between).
+        const int l = level[slot[s] / 8];
+        if (l > 0) {
+          if (ending >> l & 1u)
+            for (int i = 0; i < 3; ++i) level_force[l][i] += f[i];
+          continue;
+        }
+      }
       fx += f[0];
       fy += f[1];
       fz += f[2];
@@ -332,6 +380,10 @@ double Solver::gather_and_kick(double half) {
     ax_int_[k] = fx * inv_mass;
     ay_int_[k] = fy * inv_mass;
     az_int_[k] = fz * inv_mass;
+    if constexpr (Levels)
+      for (int l = 1; l <= max_level_; ++l)
+        if (ending >> l & 1u)
+          for (int i = 0; i < 3; ++i) level_acc_[(l - 1) * block + i * count + k] = level_force[l][i] * inv_mass;
     // Prescribed dofs keep their internal acceleration: the velocity reset
     // after each kick removes it, and its impulse is the constraint's work.
     if (!live[k]) continue;
@@ -339,9 +391,21 @@ double Solver::gather_and_kick(double half) {
     // force does the work dt f_ext . v^{n+1/2} over the step.
     external_power += n.fx_ext[k] * n.vx[k] + n.fy_ext[k] * n.vy[k] + n.fz_ext[k] * n.vz[k];
     half_kick_node(n, ax_int_.data(), ay_int_.data(), az_int_.data(), k, half, inv_mass);
+    // The end half of each ending level's impulse (time_levels.hpp).
+    if constexpr (Levels)
+      for (int l = 1; l <= max_level_; ++l) {
+        if (!(ending >> l & 1u)) continue;
+        const double* a = level_acc_.data() + (l - 1) * block;
+        n.vx[k] += level_half_[l] * a[k];
+        n.vy[k] += level_half_[l] * a[count + k];
+        n.vz[k] += level_half_[l] * a[2 * count + k];
+      }
   }
   return external_power;
 }
+
+template double Solver::gather_and_kick<false>(double);
+template double Solver::gather_and_kick<true>(double);
 
 double Solver::kick_and_drift(double dt) {
   const double half = 0.5 * dt;
@@ -351,11 +415,21 @@ double Solver::kick_and_drift(double dt) {
   Nodes& n = nodes_;
   double* const v[3] = {n.vx.data(), n.vy.data(), n.vz.data()};
   const int count = n.size();
+  const std::size_t block = 3 * static_cast<std::size_t>(count);
+  const bool levels = max_level_ > 0;
   double constraint_work = 0;
 #pragma omp parallel for reduction(+ : constraint_work) schedule(static) if (count >= kMinParallelLoop)
   for (int k = 0; k < count; ++k) {
     if (!live[k]) continue;
     half_kick_node(n, ax_int_.data(), ay_int_.data(), az_int_.data(), k, half, 1.0 / n.mass[k]);
+    // The start half of each starting level's impulse (time_levels.hpp); a
+    // loaded node keeps its elements at level 0 from the next cycle on.
+    for (int j = 0; j < starting_count_; ++j) {
+      const int l = starting_levels_[j];
+      const double* a = level_acc_.data() + (l - 1) * block;
+      for (int c = 0; c < 3; ++c) v[c][k] += level_half_[l] * a[c * count + k];
+    }
+    if (levels && (n.fx_ext[k] != 0 || n.fy_ext[k] != 0 || n.fz_ext[k] != 0)) node_loaded_[k] = 1;
     // Prescribed components reset, with the work of their impulse as
     // apply_prescribed_velocity_work books it.
     for (int c = 0; c < 3; ++c) {
@@ -383,6 +457,7 @@ void Solver::step(double dt) {
     kinetic0_ = kinetic_energy();
     internal0_ = internal_energy_;
   }
+  begin_level_intervals(dt);
 
   // Central differences, synchronised (velocity-Verlet) form, e.g. Belytschko,
   // Liu & Moran 2000, Box 6.1: v^{n+1/2} = v^n + dt/2 a^n, with a^n from the
@@ -412,7 +487,11 @@ void Solver::step(double dt) {
   if (compute_element_forces(dt) > 0) process_erosion();
   // Internal acceleration a^{n+1} from the element forces and the second half
   // kick, in one pass over the nodes.
-  const double external_power = gather_and_kick(half);
+  const double external_power = max_level_ > 0 ? gather_and_kick<true>(half) : gather_and_kick<false>(half);
+  if (max_level_ > 0 && level_ends(max_level_)) {
+    last_fine_step_ = dt;
+    end_level_cycle();
+  }
   if (!dashpot_nodes_.empty()) {
     dashpot_kick(half);
     // The new dashpot force, paired with v^{n+1/2}, and kept in the
@@ -439,6 +518,7 @@ void Solver::step(double dt) {
 
   time_ += dt;
   ++steps_;
+  if (max_level_ > 0) cycle_step_ = (cycle_step_ + 1) & ((1 << max_level_) - 1);
 }
 
 int Solver::advance_to(double t_end) {

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "fem_solver/boundary.hpp"
@@ -24,6 +25,7 @@
 #include "fem_solver/mesh.hpp"
 #include "fem_solver/nodes.hpp"
 #include "fem_solver/selective_reduced_hex.hpp"
+#include "fem_solver/time_levels.hpp"
 
 namespace awj::fem {
 
@@ -59,6 +61,12 @@ class Solver {
 
   int num_elements() const { return static_cast<int>(elements_.size()); }
   const std::vector<std::array<int, 8>>& elements() const { return elements_; }
+
+  // Mixed time integration (config.max_time_level, time_levels.hpp): each
+  // element's level (updated every 2^level steps; all 0 when single rate),
+  // and the element updates taken so far (one per element and update).
+  const std::vector<unsigned char>& element_time_levels() const { return element_level_; }
+  long long element_updates() const { return element_updates_; }
 
   // Exterior faces of the live elements; recomputed after each erosion, when
   // surface_revision() increments.
@@ -127,7 +135,19 @@ class Solver {
   // constraint work. Then, after the element loop, the force gather and the
   // second half kick; returns the external power f_ext . v^{n+1/2}.
   double kick_and_drift(double dt);
+  template <bool Levels>
   double gather_and_kick(double half_dt);
+  // The mixed time integration (solver_time_levels.cpp): levels and their
+  // element lists from the critical steps, the intervals that start at this
+  // step (their start time, half step and start positions), the updates of
+  // the levels whose interval ends at it, and the accelerations regrouped
+  // by the new levels at the end of a cycle of 2^max_level steps.
+  void assign_levels();
+  void begin_level_intervals(double dt);
+  ElementLoopTotals update_ending_levels(ElementLoopInput& in, double dt);
+  void end_level_cycle();
+  double work_in_progress() const;  // of the coarse levels' held forces (solver_accounts.cpp)
+  bool level_ends(int level) const { return ((cycle_step_ + 1) & ((1 << level) - 1)) == 0; }
   void update_stable_dt();
   void process_erosion();  // the rare step with new eroded elements: allocates
   void detach_node(int node);
@@ -174,6 +194,26 @@ class Solver {
   std::vector<std::array<int, 4>> surface_faces_;
   std::vector<int> surface_nodes_;
   int surface_revision_ = 0;
+
+  // Mixed time integration; empty while max_level_ is 0. Per level k >= 1,
+  // SoA blocks of 3 N (x, y, z): level_acc_ the acceleration the level-k
+  // elements gave at their last update, level_start_x_ the positions at the
+  // start of the level's interval; mean_velocity_ (3 N) the mean velocity
+  // over an ending interval, as the elements of that level see it.
+  int max_level_ = 0;
+  std::vector<unsigned char> element_level_;
+  std::vector<unsigned char> loaded_element_;  // 1: has carried an external force, stays at level 0
+  std::vector<int> level_one_point_[kMaxTimeLevel + 1];
+  std::vector<int> level_full_[kMaxTimeLevel + 1], level_full_block_[kMaxTimeLevel + 1];
+  std::vector<int> full_block_;  // element -> its block of points_, -1 if one-point
+  std::vector<double> level_acc_, level_start_x_, mean_velocity_;
+  std::vector<unsigned char> node_loaded_;
+  double level_start_time_[kMaxTimeLevel + 1] = {};
+  double level_half_[kMaxTimeLevel + 1] = {};  // of the kick at an interval's start, then of the one at its end
+  int starting_levels_[kMaxTimeLevel] = {}, starting_count_ = 0;  // levels >= 1 starting at this step
+  int cycle_step_ = 0;
+  double last_fine_step_ = std::numeric_limits<double>::infinity();  // none yet
+  long long element_updates_ = 0;
 
   double time_ = 0;
   long long steps_ = 0;

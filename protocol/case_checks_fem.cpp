@@ -331,6 +331,24 @@ void check_material(const Checker& k, const Scope& s) {
            0.0);
 }
 
+// The longest update interval of the mixed time integration: a power of two
+// (the levels' intervals must end together, fem_solver/time_levels.hpp), up
+// to kMaxTimeLevel; not with rigid walls, whose contact needs every node's
+// full step.
+void check_mixed_time_integration(const Checker& k, const Scope& s) {
+  if (!k.has(s, "mixed_time_integration")) return;
+  const Scope m = k.child(s, "mixed_time_integration", false);
+  const double ratio = k.number(m, "max_ratio", between(1, 64, "fine steps"), 8);
+  const int r = static_cast<int>(ratio);
+  if ((r & (r - 1)) != 0)
+    k.fail(k.line_of(m, "max_ratio"), k.dotted(m, "max_ratio"), show(ratio),
+           "not a power of two: every level's interval must end with the longest one. Use 1, 2, 4, 8, 16, 32 or 64");
+  if (r > 1 && k.count(s, "wall") > 0)
+    k.fail(k.line_of(m, "max_ratio"), k.dotted(m, "max_ratio"), show(ratio),
+           "the mixed time integration does not take rigid walls (fem.wall): their contact needs every node's "
+           "full step. Remove mixed_time_integration or the walls");
+}
+
 }  // namespace
 
 void check_fem(const Checker& k, const Scope& s) {
@@ -360,6 +378,7 @@ void check_fem(const Checker& k, const Scope& s) {
     for (int i = 0; i < k.count(full, "region"); ++i) check_box_corners(k, k.element(full, "region", i), false);
   }
   k.number(s, "time_step_scale", step_fraction(), 0.9);
+  check_mixed_time_integration(k, s);
   check_penetration(k, s);
 }
 

@@ -112,6 +112,10 @@ void check_sph_numerics(const Checker& k, const Scope& s) {
   // h = 0.1 h0 is a thousandfold compression, which no liquid or solid takes.
   k.number(num, "hmin", Range{0, true, 1, false, ""}.physical(0.1, 1, "0.1 h0 is a thousandfold compression"), 0.2);
   k.number(num, "hmax", between(1, 10), 2.0);
+  // A tolerance of 1 m/s lets a ballistic water particle miss a pressure of
+  // rho c dv = 1.5 MPa: beyond it the skip would change the answer.
+  if (k.has(num, "ballistic_skip"))
+    k.number(k.child(num, "ballistic_skip", false), "velocity_tolerance", between(0, 1, "m/s"), 0.0);
 }
 
 // The abrasive share of a jet needs an abrasive material.

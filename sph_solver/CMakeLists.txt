@@ -7,6 +7,7 @@ add_library(sph_physics STATIC
   fluid_dynamics.cpp
   fluid_pair_terms.cpp
   particle_shifting.cpp
+  ballistic_skip.cpp
   surface_mirror.cpp
   grain_forces.cpp
   time_step.cpp

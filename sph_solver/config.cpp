@@ -120,6 +120,7 @@ void validate_config(const Config& config) {
     reject("numerics.kernel", static_cast<double>(static_cast<int>(numerics.kernel)), "must be CubicSpline or WendlandC2");
   require_non_negative("numerics.delta", numerics.delta);
   if (numerics.delta > 1.0) reject("numerics.delta", numerics.delta, "must be in [0, 1]");
+  require_non_negative("numerics.ballistic_tolerance", numerics.ballistic_tolerance);
   require_non_negative("numerics.xsph", numerics.xsph);
   if (numerics.xsph > 1.0) reject("numerics.xsph", numerics.xsph, "must be in [0, 1]");
 

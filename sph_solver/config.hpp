@@ -105,6 +105,15 @@ struct Numerics {
   /// A = 2, Chrono::FSI's default), particle_shifting.cpp; 0 = off
   /// (default), at most 2 (the case checker). Positions only.
   double shifting = 0.0;
+  /// Ballistic skip (ballistic_skip.cpp): a fluid particle whose whole
+  /// support moves with it (velocity within ballistic_tolerance [m/s],
+  /// density within rho ballistic_tolerance / c, pressure within
+  /// rho c ballistic_tolerance of zero, no wall near) skips the pair loops
+  /// and flies on its own velocity and forces (its particle shift is still
+  /// computed); off by default. Tolerance 0 skips only where the pair terms
+  /// are exactly zero.
+  bool ballistic_skip = false;
+  double ballistic_tolerance = 0.0;
 
   /// Smoothing-length evolution (Wang et al. 2010 sect. 2.2), with d = 3:
   ///   Fixed:   h = h0;

@@ -160,6 +160,10 @@ void FluidDynamics::compute_xsph_with(const Particles& particles, const Neighbou
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
+    if (skips(i)) {  // uniform velocity around it: the correction is zero
+      dvx_out[i] = dvy_out[i] = dvz_out[i] = 0.0;
+      continue;
+    }
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i], hi = h[i], rhoi = rho[i];
     double sx = 0.0, sy = 0.0, sz = 0.0;
     grid.for_each_within(i, max_reach, [&](std::uint32_t j, double, double, double, double r2) {
@@ -288,6 +292,9 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
                                 with_walls ? walls->h_min
                                            : std::numeric_limits<double>::infinity());
   const bool uniform_h = count > 0 && h_low == h_fluid_max && (!with_walls || wall_reach == max_reach);
+  if (numerics_.ballistic_skip) mark_ballistic(grid, with_walls ? wall_grid : nullptr, max_reach, wall_reach);
+  else ballistic_.clear(), ballistic_count_ = 0;
+  const unsigned char* ballistic = ballistic_.empty() ? nullptr : ballistic_.data();
   const FluidPairFields fields{sx, sy, sz, vx, vy, vz, rho, c, h, mass, p_over_rho2, volume, material, s.slope.data()};
   auto pair_loop = [&](auto uniform_tag) {
   constexpr bool uniform = decltype(uniform_tag)::value;
@@ -304,7 +311,9 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
     const double xi = sx[a], yi = sy[a], zi = sz[a];
     const double vxi = vx[a], vyi = vy[a], vzi = vz[a];
     const double hi = h[a], rhoi = rho[a], ci = c[a], pri = p_over_rho2[a];
-    if (!(mass[a] > 0.0)) {  // a grain: its rates are compute_grain_forces'
+    // A grain: its rates are compute_grain_forces'. A ballistic particle:
+    // its pair terms are zero (within the tolerance).
+    if (!(mass[a] > 0.0) || (ballistic && ballistic[i])) {
       ax[i] = ay[i] = az[i] = drho_dt[i] = de_dt[i] = max_abs_mu[i] = 0.0;
       continue;
     }

@@ -121,6 +121,12 @@ class FluidDynamics {
   /// scheme makes up, booked by Solver::wall_work.
   const std::vector<double>& wall_power() const { return wall_power_; }
 
+  /// Per particle, from the last compute_rates: 1 where it skipped the pair
+  /// loops (numerics.ballistic_skip, ballistic_skip.cpp), and how many did;
+  /// empty and 0 when the skip is off.
+  const std::vector<unsigned char>& ballistic() const { return ballistic_; }
+  std::size_t ballistic_count() const { return ballistic_count_; }
+
   /// max_j |mu_ij| per particle from the last compute_rates (time step).
   const std::vector<double>& max_abs_mu() const { return max_abs_mu_; }
 
@@ -182,6 +188,9 @@ class FluidDynamics {
   template <class KernelT>
   void compute_particle_shift_with(const Particles& particles, const NeighbourGrid& grid, const WallParticles* walls,
                                    const NeighbourGrid* wall_grid, const SurfacePlanes& planes, double dt);
+  // Fills ballistic_ from the gathered slot fields (ballistic_skip.cpp).
+  void mark_ballistic(const NeighbourGrid& grid, const NeighbourGrid* wall_grid, double reach, double wall_reach);
+  bool skips(std::size_t i) const { return i < ballistic_.size() && ballistic_[i]; }
   template <class KernelT>
   void compute_surface_mirror_with(const Particles& particles, const NeighbourGrid& grid, SurfacePlanes& planes);
 
@@ -191,6 +200,8 @@ class FluidDynamics {
   std::vector<double> xsph_dvx_, xsph_dvy_, xsph_dvz_;
   std::vector<double> shift_x_, shift_y_, shift_z_;
   std::vector<double> max_abs_mu_;
+  std::vector<unsigned char> ballistic_;
+  std::size_t ballistic_count_ = 0;
   std::vector<double> wall_force_;     // 3 per wall
   std::vector<double> wall_power_;     // 1 per wall
   // Per thread and wall: force x, y, z and power, summed into wall_force_ and wall_power_.

@@ -104,6 +104,7 @@ Solver::Solver(const Config& config)
 
 void Solver::recompute_rates(const VelocityPrediction& prediction) {
   const auto count = static_cast<std::ptrdiff_t>(particles_.size());
+  rate_evaluations_ += count;
   const double* h = particles_.h.data();
   double h_max = 0.0;
 #pragma omp parallel for reduction(max : h_max)
@@ -113,6 +114,7 @@ void Solver::recompute_rates(const VelocityPrediction& prediction) {
     // Cell edge = largest support radius, so the 27-cell stencil is complete.
     grid_.build(particles_, count > 0 ? kSupport * h_max : 1.0);
     dynamics_.compute_rates(particles_, grid_, nullptr, nullptr, 0, prediction);
+    ballistic_evaluations_ += static_cast<long long>(dynamics_.ballistic_count());
     dynamics_.compute_grain_forces(particles_, grid_);
     dynamics_.compute_surface_mirror(particles_, grid_, planes_);
     add_surface_terms(1.0);
@@ -126,6 +128,7 @@ void Solver::recompute_rates(const VelocityPrediction& prediction) {
   if (wall_grid_.reach() < reach) wall_grid_.build(walls_.x.data(), walls_.y.data(), walls_.z.data(), walls_.size(), reach);
   dynamics_.compute_wall_pressure(walls_, particles_, grid_, gravity_, eos_[kWater]);
   dynamics_.compute_rates(particles_, grid_, &walls_, &wall_grid_, config_.walls.size(), prediction);
+  ballistic_evaluations_ += static_cast<long long>(dynamics_.ballistic_count());
   dynamics_.compute_grain_forces(particles_, grid_);
   dynamics_.compute_surface_mirror(particles_, grid_, planes_);
   add_surface_terms(1.0);

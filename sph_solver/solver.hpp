@@ -82,6 +82,13 @@ class Solver {
   /// unless a prediction is given: FluidDynamics::compute_rates).
   void recompute_rates(const VelocityPrediction& prediction = {});
 
+  /// Particle rate evaluations so far (one per particle and evaluation),
+  /// and those of them that skipped the pair loops (numerics.ballistic_skip).
+  long long rate_evaluations() const { return rate_evaluations_; }
+  long long ballistic_evaluations() const { return ballistic_evaluations_; }
+  /// Per particle, 1 where the last evaluation skipped its pair loops.
+  const std::vector<unsigned char>& ballistic() const { return dynamics_.ballistic(); }
+
   Eigen::Vector3d momentum() const;  ///< sum m v
   double kinetic_energy() const;     ///< sum m v^2 / 2
   double internal_energy() const;    ///< sum m e
@@ -163,6 +170,7 @@ class Solver {
   Eigen::Vector3d gravity_ = Eigen::Vector3d::Zero();  // at time_ (Config::gravity_ramp_time)
   double time_ = 0.0;
   long long steps_ = 0;
+  long long rate_evaluations_ = 0, ballistic_evaluations_ = 0;
 };
 
 }  // namespace awj::sph

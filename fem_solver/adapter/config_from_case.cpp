@@ -1,5 +1,7 @@
 #include "fem_solver/adapter/config_from_case.hpp"
 
+#include <bit>
+
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -127,6 +129,9 @@ Config config_from_case(const cases::FemCase& c) {
     k.full_integration_regions.push_back(box);
   }
   k.time_step_scale = c.time_step_scale();
+  // max_ratio = 2^max_time_level (the case reader has checked it is one).
+  if (c.has_mixed_time_integration())
+    k.max_time_level = std::countr_zero(static_cast<unsigned>(c.mixed_time_integration().max_ratio()));
   if (c.has_penetration()) {
     // The case reader has made direction unit and profile_direction unit and
     // perpendicular to it (protocol/case_checks.cpp).

@@ -57,6 +57,15 @@ void FemParticipant::configure(const wire::Welcome& w) {
                "%zu surface faces, initial stable step %.4g s\n",
                name().c_str(), solver_->nodes().size(), solver_->num_elements(),
                solver_->fully_integrated_elements().size(), solver_->surface_faces().size(), solver_->stable_dt());
+  if (config.max_time_level > 0) {
+    // How the mixed time integration starts (fem_solver/time_levels.hpp).
+    std::vector<int> per_level(config.max_time_level + 1, 0);
+    for (unsigned char k : solver_->element_time_levels()) ++per_level[k];
+    std::string levels;
+    for (std::size_t k = 0; k < per_level.size(); ++k)
+      levels += (k ? ", " : "") + std::to_string(per_level[k]) + " every " + std::to_string(1 << k);
+    std::fprintf(stderr, "%s: mixed time integration, elements updated: %s step(s)\n", name().c_str(), levels.c_str());
+  }
   Mesh mesh{solver_->nodes().x, solver_->nodes().y, solver_->nodes().z, solver_->elements()};
   quality_ = mesh_quality(mesh);
   std::fprintf(stderr, "%s: mesh quality (Verdict): largest edge ratio %.4g (element %d), smallest scaled Jacobian %.4g "
@@ -267,6 +276,8 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
     s.set("elements", solver_->num_elements());
     s.set("fully_integrated_elements", static_cast<long long>(solver_->fully_integrated_elements().size()));
     s.set("steps", solver_->steps());
+    // One per element and update: steps x live elements at a single rate.
+    s.set("element_updates", solver_->element_updates());
     s.set("time_reached", solver_->time());
     s.set("snapshots", static_cast<long long>(series_->count()));
     auto& r = s.object("results");

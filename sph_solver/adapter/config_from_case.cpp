@@ -49,6 +49,8 @@ Numerics numerics_from_case(const cases::SphNumerics& n) {
   k.delta = n.density_diffusion();
   k.xsph = n.xsph();
   k.shifting = n.shifting();
+  k.ballistic_skip = n.has_ballistic_skip();
+  k.ballistic_tolerance = n.ballistic_skip().velocity_tolerance();
   switch (n.smoothing_length()) {
     case cases::SphNumerics::DENSITY: k.smoothing_length = Numerics::SmoothingLength::Density; break;
     case cases::SphNumerics::RATE: k.smoothing_length = Numerics::SmoothingLength::Rate; break;

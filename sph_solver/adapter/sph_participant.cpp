@@ -257,6 +257,10 @@ std::string SphParticipant::finish(bool ok, const std::string& why) {
     const Eigen::Vector3d m = solver_->momentum();
     s.set("particles", static_cast<long long>(solver_->particles().size()));
     s.set("steps", solver_->steps());
+    // One per particle and rate evaluation; of them, those that skipped the
+    // pair loops (sph.numerics.ballistic_skip).
+    s.set("particle_evaluations", solver_->rate_evaluations());
+    s.set("ballistic_evaluations", solver_->ballistic_evaluations());
     s.set("time_reached", solver_->time());
     s.set("snapshots", static_cast<long long>(series_->count()));
     auto& r = s.object("results");

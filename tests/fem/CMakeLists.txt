@@ -18,6 +18,7 @@ add_executable(fem_tests
   velocity_region_test.cpp
   penetration_test.cpp
   selective_reduced_hex_test.cpp
+  mixed_time_integration_test.cpp
 )
 target_link_libraries(fem_tests PRIVATE fem_physics GTest::gtest_main)
 gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fem TIMEOUT 60)
@@ -25,7 +26,7 @@ gtest_discover_tests(fem_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fem TIMEOU
 # Cases read through the adapter (config_from_case), fem_solver's library
 # alone: the Taylor bar, a mesh made by the real gmsh program, fem.johnson_cook.
 add_executable(fem_case_tests taylor_bar_test.cpp gmsh_program_test.cpp johnson_cook_case_test.cpp
-               full_integration_case_test.cpp gmsh_content_test.cpp)
+               full_integration_case_test.cpp gmsh_content_test.cpp mixed_time_integration_case_test.cpp)
 target_link_libraries(fem_case_tests PRIVATE fem_adapter GTest::gtest_main)
 target_compile_definitions(fem_case_tests PRIVATE
   AWJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AWJ_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")

@@ -9,16 +9,14 @@
 #include "fem_solver/adapter/config_from_case.hpp"
 #include "fem_solver/solver.hpp"
 #include "protocol/case_file.hpp"
+#include "../protocol/case_text.hpp"
+#include "block_case.hpp"
 
 namespace awj::fem {
 namespace {
 
-// A 4 x 4 x 2 block of 0.25 mm cells, 1 x 1 x 0.5 mm, top face z = 0.
-std::string block(const std::string& full_integration) {
-  return "end_time: 1e-6\nfem {\n  mesh { x { min: 0 max: 1e-3 cells: 4 } y { min: 0 max: 1e-3 cells: 4 } "
-         "z { min: -0.5e-3 max: 0 cells: 2 } }\n  " +
-         full_integration + "\n}\n";
-}
+using protocol::test::refusal;
+using test::block_case;
 
 int fully_integrated(const std::string& text) {
   const Solver solver(config_from_case(protocol::parse_case(text, "block.textproto").fem()));
@@ -26,35 +24,26 @@ int fully_integrated(const std::string& text) {
 }
 
 TEST(FullIntegrationCase, AbsentNoneEmptyAllARegionTheElementsWhoseCentreIsInIt) {
-  EXPECT_EQ(fully_integrated(block("")), 0);
-  EXPECT_EQ(fully_integrated(block("full_integration { }")), 32);
+  EXPECT_EQ(fully_integrated(block_case("")), 0);
+  EXPECT_EQ(fully_integrated(block_case("full_integration { }")), 32);
   // The 2 x 2 columns of the top layer around the centre: centres at x, y in
   // {0.375, 0.625} mm and z = -0.125 mm.
-  EXPECT_EQ(fully_integrated(block("full_integration { region { lo { x: 0.25e-3 y: 0.25e-3 z: -0.25e-3 } "
+  EXPECT_EQ(fully_integrated(block_case("full_integration { region { lo { x: 0.25e-3 y: 0.25e-3 z: -0.25e-3 } "
                                    "hi { x: 0.75e-3 y: 0.75e-3 z: 0 } } }")),
             4);
   // Two regions: the union.
-  EXPECT_EQ(fully_integrated(block("full_integration { region { lo { x: 0 y: 0 z: -1 } hi { x: 0.25e-3 y: 1 z: 1 } } "
+  EXPECT_EQ(fully_integrated(block_case("full_integration { region { lo { x: 0 y: 0 z: -1 } hi { x: 0.25e-3 y: 1 z: 1 } } "
                                    "region { lo { x: 0.75e-3 y: 0 z: -1 } hi { x: 1 y: 1 z: 1 } } }")),
             16);
 }
 
-std::string refusal(const std::string& text) {
-  try {
-    protocol::parse_case(text, "cases/bad.textproto");
-  } catch (const protocol::CaseError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
-
 TEST(FullIntegrationCase, AFlatOrHalfGivenRegionIsRefused) {
-  const std::string flat = refusal(block("full_integration { region { lo { x: 0 y: 0 z: 0 } hi { x: 1 y: 1 z: 0 } } }"));
+  const std::string flat = refusal(block_case("full_integration { region { lo { x: 0 y: 0 z: 0 } hi { x: 1 y: 1 z: 0 } } }"));
   EXPECT_NE(flat.find("cases/bad.textproto:4: fem.full_integration.region[0].hi.z = 0: out of range: it must be "
                       "greater than lo.z = 0"),
             std::string::npos)
       << flat;
-  const std::string half = refusal(block("full_integration { region { lo { x: 0 y: 0 z: 0 } } }"));
+  const std::string half = refusal(block_case("full_integration { region { lo { x: 0 y: 0 z: 0 } } }"));
   EXPECT_NE(half.find("fem.full_integration.region[0].hi: missing"), std::string::npos) << half;
 }
 

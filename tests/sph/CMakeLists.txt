@@ -21,6 +21,7 @@ add_executable(sph_tests
   riemann_test.cpp
   grain_forces_test.cpp
   particle_shifting_test.cpp
+  ballistic_skip_test.cpp
 )
 target_link_libraries(sph_tests PRIVATE sph_physics GTest::gtest_main)
 
