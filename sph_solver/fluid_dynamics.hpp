@@ -202,6 +202,7 @@ class FluidDynamics {
   std::vector<double> max_abs_mu_;
   std::vector<unsigned char> ballistic_;
   std::size_t ballistic_count_ = 0;
+  std::vector<std::uint32_t> run_rep_, run_end_;  // the slots' runs (ballistic_skip.cpp)
   std::vector<double> wall_force_;     // 3 per wall
   std::vector<double> wall_power_;     // 1 per wall
   // Per thread and wall: force x, y, z and power, summed into wall_force_ and wall_power_.

@@ -119,5 +119,20 @@ TEST(BallisticSkip, TheToleranceBoundsTheVelocityNoiseThatIsSkipped) {
   EXPECT_EQ(quiet_share(1e-5), 0.0);   // no support is that uniform
 }
 
+TEST(BallisticSkip, AUniformColumnUnderPressureIsNotSkipped) {
+  // 1 % over the rest density: p ~ 22 MPa, whose kernel deficit at the free
+  // surface pushes the surface out (the full computation's rates are not
+  // zero there), far beyond rho c tol / 2 for any allowed tolerance.
+  Config c = free_column(true);
+  c.numerics.ballistic_tolerance = 1.0;
+  Solver solver(c);
+  Particles& q = solver.particles_mutable();
+  for (std::size_t i = 0; i < q.size(); ++i) q.rho[i] *= 1.01;
+  solver.recompute_rates();
+  std::size_t quiet = 0;
+  for (unsigned char b : solver.ballistic()) quiet += b;
+  EXPECT_EQ(quiet, 0u);
+}
+
 }  // namespace
 }  // namespace awj::sph
