@@ -120,7 +120,7 @@ def main(argv):
             rows[i][column + "_change"] = (fine - coarse) / fine if fine != 0 else float("nan")
     columns = list(rows[-1].keys())
     with open(os.path.join(out, "mesh_convergence.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=columns)
+        w = csv.DictWriter(f, fieldnames=columns, lineterminator="\n")
         w.writeheader()
         w.writerows(rows)
     for _, column, _ in QUANTITIES:

@@ -8,7 +8,8 @@ scale, the SPH CFL number, the FEM step scale, the jet speed, the artificial
 viscosity and the particle spacing, and cases/awjm_coarse_100MPa over the
 window scale and, for its abrasive grains, the pump pressure, the grain
 diameter, the penalty scale, the SPH CFL, the grains' contact damping, the
-spread reaction, the artificial viscosity and the target model, each through
+spread reaction, the artificial viscosity and the target model, and both
+over the skipping switches at their limits, each through
 ./run_coupled.sh; then writes one table.
 
 Sample runs:
@@ -117,6 +118,10 @@ def jet_rows():
     row("supported, particle spacing", "0.2 mm", low + [(r"spacing: 0\.1e-3", "spacing: 0.2e-3")], spacing=0.2e-3)
     for dp in (0.2e-3, 0.1e-3, 0.0667e-3):
         row("particle spacing", f"{dp * 1e3:g} mm", [(r"spacing: 0\.1e-3", f"spacing: {dp:g}")], spacing=dp)
+    # The skipping switches at the ends of what the checker accepts.
+    row("skipping switches", "mixed time integration 64", [(r"fem \{", "fem {\n  mixed_time_integration { max_ratio: 64 }")])
+    row("skipping switches", "ballistic skip 1 m/s",
+        [(r"alpha: 1\.0 beta: 2\.0", "alpha: 1.0 beta: 2.0 ballistic_skip { velocity_tolerance: 1 }")])
     return rows
 
 
@@ -149,6 +154,11 @@ def awjm_rows():
         (r"alpha: 0\.05 beta: 0 density_diffusion: 0\.1 shifting: 2", "alpha: 1.0 beta: 2.0")])
     grains("surface support", "off", [(r"surface_support: true", "surface_support: false")])
     grains("target model", "Johnson-Cook", [(r"  plastic \{ \}", "  johnson_cook { }")])
+    # The skipping switches at the ends of what the checker accepts.
+    rows.append(("skipping switches", "mixed time integration 64",
+                 replace_once(base, r"fem \{", "fem {\n  mixed_time_integration { max_ratio: 64 }"), None))
+    rows.append(("skipping switches", "ballistic skip 1 m/s",
+                 replace_once(base, r"shifting: 2 \}", "shifting: 2 ballistic_skip { velocity_tolerance: 1 } }"), None))
     return rows
 
 
@@ -300,7 +310,7 @@ def main():
               flush=True)
     table = markdown(results)
     with open(os.path.join(args.out, "stability.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS)
+        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
         w.writeheader()
         w.writerows(results)
     with open(os.path.join(args.out, "stability.md"), "w") as f:
@@ -317,7 +327,7 @@ def main():
         with open(doc, "w") as f:
             f.write(text)
         with open(os.path.join(ROOT, "docs", "stability.csv"), "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=COLUMNS)
+            w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
             w.writeheader()
             w.writerows(results)
     wrong = [r for r in results if r["verdict"].startswith("SILENTLY")]
