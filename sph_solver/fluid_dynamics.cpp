@@ -11,19 +11,20 @@
 #include "sph_solver/fluid_pair_terms.hpp"
 #include "sph_solver/kernel.hpp"
 #include "sph_solver/near_list.hpp"
+#include "sph_solver/parallel.hpp"
 
 namespace awj::sph {
 // The farthest a pair can interact is support x the largest h: pairs beyond are skipped early.
 double largest_smoothing_length(const double* h, std::ptrdiff_t count) {
   double h_max = 0.0;
-#pragma omp parallel for reduction(max : h_max)
+#pragma omp parallel for reduction(max : h_max) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
   return h_max;
 }
 
 double smallest_smoothing_length(const double* h, std::ptrdiff_t count) {
   double h_min = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(min : h_min)
+#pragma omp parallel for reduction(min : h_min) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) h_min = std::min(h_min, h[i]);
   return h_min;
 }
@@ -36,7 +37,7 @@ void update_pressure_and_sound_speed(Particles& particles, const std::vector<Mat
   const double* e = particles.e.data();
   const std::uint8_t* material = particles.material.data();
   const MaterialEos* table = eos.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     const MieGruneisenEos::State state = table[material[i]].evaluate(rho[i], e[i]);
     p[i] = state.pressure;
@@ -83,7 +84,7 @@ void FluidDynamics::compute_wall_pressure_with(WallParticles& walls, const Parti
   FluidSlots& s = fluid_slots_;
   s.p.resize(particles.size()); s.rho.resize(particles.size()); s.h.resize(particles.size());
   const std::uint32_t* sorted = grid.sorted_particles();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (fluid_count >= kMinParallelParticles)
   for (std::ptrdiff_t k = 0; k < fluid_count; ++k) {
     const std::uint32_t f = sorted[k];
     s.p[k] = particles.p[f]; s.rho[k] = particles.rho[f]; s.h[k] = particles.h[f];
@@ -201,7 +202,7 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
   // The velocity of the pair terms (compute_rates): v, or v predicted by a kick of prediction.dt.
   const double pdt = prediction.dt;
   const double pgx = prediction.gravity.x(), pgy = prediction.gravity.y(), pgz = prediction.gravity.z();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t k = 0; k < count; ++k) {
     const std::uint32_t i = sorted[k];
     const double inv_m = 1.0 / particles.mass[i];
@@ -260,7 +261,7 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
     for (std::vector<double>* field : {&ws.h, &ws.mass, &ws.p_over_rho2, &ws.rho}) field->resize(nw);
     ws.wall.resize(nw); ws.no_slip.resize(nw);
     const std::uint32_t* wall_sorted = wall_grid->sorted_particles();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(nw) >= kMinParallelParticles)
     for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(nw); ++k) {
       const std::uint32_t w = wall_sorted[k];
       const double rhow = walls->rho[w];

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph_solver/parallel.hpp"
+
 namespace awj::sph {
 namespace {
 
@@ -31,7 +33,7 @@ void NeighbourGrid::build(const double* x, const double* y, const double* z, std
   double x_min = std::numeric_limits<double>::infinity(), y_min = x_min, z_min = x_min;
   double x_max = -x_min, y_max = -x_min, z_max = -x_min;
   std::size_t non_finite = 0;
-#pragma omp parallel for reduction(min : x_min, y_min, z_min) reduction(max : x_max, y_max, z_max) reduction(+ : non_finite)
+#pragma omp parallel for reduction(min : x_min, y_min, z_min) reduction(max : x_max, y_max, z_max) reduction(+ : non_finite) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) {
       ++non_finite;
@@ -76,7 +78,7 @@ void NeighbourGrid::build(const double* x, const double* y, const double* z, std
   }
   inverse_cell_size_ = inv;
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     auto ix = cell_coordinate(x[i] - x_min, inv);
     auto iy = cell_coordinate(y[i] - y_min, inv);
@@ -104,7 +106,7 @@ void NeighbourGrid::build(const double* x, const double* y, const double* z, std
     sorted_particles_[slot] = static_cast<std::uint32_t>(i);
     particle_slot_[i] = slot;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t k = 0; k < count; ++k) {
     const std::uint32_t i = sorted_particles_[k];
     sorted_x_[k] = x[i]; sorted_y_[k] = y[i]; sorted_z_[k] = z[i];

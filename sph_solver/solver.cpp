@@ -10,6 +10,7 @@
 #include "sph_solver/jet_generator.hpp"
 #include "sph_solver/kernel.hpp"
 #include "sph_solver/time_step.hpp"
+#include "sph_solver/parallel.hpp"
 
 namespace awj::sph {
 namespace {
@@ -107,7 +108,7 @@ void Solver::recompute_rates(const VelocityPrediction& prediction) {
   rate_evaluations_ += count;
   const double* h = particles_.h.data();
   double h_max = 0.0;
-#pragma omp parallel for reduction(max : h_max)
+#pragma omp parallel for reduction(max : h_max) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) h_max = std::max(h_max, h[i]);
   update_pressure_and_sound_speed(particles_, eos_);
   if (walls_.size() == 0) {
@@ -137,7 +138,7 @@ void Solver::recompute_rates(const VelocityPrediction& prediction) {
 void Solver::add_surface_terms(double sign) {
   if (planes_.size() == 0) return;
   Particles& q = particles_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(q.size()) >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(q.size()); ++i) {
     const std::int32_t e = q.surface_plane[i];
     if (e < 0) continue;
@@ -181,7 +182,7 @@ void Solver::half_kick(double half_dt) {
   double work = 0.0, gravity_work = 0.0, surface_work = 0.0;
   const std::int32_t* plane_of = planes_.size() > 0 ? q.surface_plane.data() : nullptr;
   // Each plane belongs to one particle: its impulse is written by one iteration.
-#pragma omp parallel for schedule(static) reduction(+ : work, gravity_work, surface_work)
+#pragma omp parallel for schedule(static) reduction(+ : work, gravity_work, surface_work) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     const double inv_m = 1.0 / q.mass[i];
     const double vx0 = q.vx[i], vy0 = q.vy[i], vz0 = q.vz[i];
@@ -221,7 +222,7 @@ void Solver::update_smoothing_length(double half_dt) {
   double rho_ref[2] = {0.0, 0.0};
   for (std::size_t m = 0; m < eos_.size(); ++m) rho_ref[m] = eos_[m].reference_density();
   constexpr double inverse_dimension = 1.0 / 3.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     double h = q.h[i];
     if (density_form) {
@@ -247,7 +248,7 @@ void Solver::drift(double dt) {
     dynamics_.compute_particle_shift(q, grid_, walls_.size() > 0 ? &walls_ : nullptr,
                                      walls_.size() > 0 ? &wall_grid_ : nullptr, planes_, dt);
   if (!xsph && !shifting) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
       q.x[i] += dt * q.vx[i];
       q.y[i] += dt * q.vy[i];
@@ -264,7 +265,7 @@ void Solver::drift(double dt) {
   const double* sx = shifting ? dynamics_.shift_x().data() : nullptr;
   const double* sy = shifting ? dynamics_.shift_y().data() : nullptr;
   const double* sz = shifting ? dynamics_.shift_z().data() : nullptr;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) {
     q.x[i] += dt * (q.vx[i] + (dvx ? dvx[i] : 0.0)) + (sx ? sx[i] : 0.0);
     q.y[i] += dt * (q.vy[i] + (dvy ? dvy[i] : 0.0)) + (sy ? sy[i] : 0.0);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sph_solver/parallel.hpp"
+
 namespace awj::sph {
 
 namespace {
@@ -41,7 +43,7 @@ double stable_time_step(const Particles& particles, const std::vector<double>& m
   assert(max_abs_mu.size() == particles.size());
   const double gx = gravity.x(), gy = gravity.y(), gz = gravity.z();
   double limit = std::numeric_limits<double>::infinity();
-#pragma omp parallel for reduction(min : limit)
+#pragma omp parallel for reduction(min : limit) if (count >= kMinParallelParticles)
   for (std::ptrdiff_t i = 0; i < count; ++i) limit = std::min(limit, particle_limit(particles, max_abs_mu, gx, gy, gz, i));
   return cfl * limit;
 }
