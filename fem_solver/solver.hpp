@@ -144,9 +144,13 @@ class Solver {
   // by the new levels at the end of a cycle of 2^max_level steps.
   void assign_levels();
   void begin_level_intervals(double dt);
-  ElementLoopTotals update_ending_levels(ElementLoopInput& in, double dt);
+  ElementLoopTotals update_ending_levels(const ElementLoopInput& in, double dt);
   void end_level_cycle();
   double work_in_progress() const;  // of the coarse levels' held forces (solver_accounts.cpp)
+  // Whether a level's interval starts at the step about to be taken (after
+  // a step: whether it is synchronised, not in progress), and whether it
+  // ends at the step being taken.
+  bool level_starts(int level) const { return (cycle_step_ & ((1 << level) - 1)) == 0; }
   bool level_ends(int level) const { return ((cycle_step_ + 1) & ((1 << level) - 1)) == 0; }
   void update_stable_dt();
   void process_erosion();  // the rare step with new eroded elements: allocates

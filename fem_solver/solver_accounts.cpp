@@ -30,7 +30,7 @@ double Solver::kinetic_energy() const {
   int progress[kMaxTimeLevel] = {}, in_progress = 0;
   double lag[kMaxTimeLevel + 1] = {};
   for (int l = 1; l <= max_level_; ++l)
-    if ((cycle_step_ & ((1 << l) - 1)) != 0) {
+    if (!level_starts(l)) {
       progress[in_progress++] = l;
       lag[l] = (time_ - level_start_time_[l]) - level_half_[l];
     }
@@ -60,7 +60,7 @@ double Solver::work_in_progress() const {
   const std::size_t block = 3 * static_cast<std::size_t>(count);
   const double* now[3] = {nodes_.x.data(), nodes_.y.data(), nodes_.z.data()};
   for (int l = 1; l <= max_level_; ++l) {
-    if ((cycle_step_ & ((1 << l) - 1)) == 0) continue;
+    if (level_starts(l)) continue;  // synchronised: nothing in progress
     const double* a = level_acc_.data() + (l - 1) * block;
     const double* start = level_start_x_.data() + (l - 1) * block;
     for (int k = 0; k < count; ++k) {

@@ -52,7 +52,7 @@ void Solver::begin_level_intervals(double dt) {
   if (max_level_ == 0) return;
   const std::size_t count = nodes_.x.size();
   for (int k = 1; k <= max_level_; ++k) {
-    if ((cycle_step_ & ((1 << k) - 1)) != 0) continue;
+    if (!level_starts(k)) continue;
     starting_levels_[starting_count_++] = k;
     level_start_time_[k] = time_;
     // The first half kick takes half of the planned interval, 2^k dt; the
@@ -65,7 +65,7 @@ void Solver::begin_level_intervals(double dt) {
   }
 }
 
-ElementLoopTotals Solver::update_ending_levels(ElementLoopInput& in, double dt) {
+ElementLoopTotals Solver::update_ending_levels(const ElementLoopInput& in, double dt) {
   ElementLoopTotals totals;
   const std::size_t count = nodes_.x.size();
   for (int k = 0; k <= max_level_; ++k) {
