@@ -123,6 +123,10 @@ void validate(const ContactParameters& c) {
                     "ContactParameters.solid_damping_ratio", "non-negative and finite");
   require_parameter(c.friction, std::isfinite(c.friction) && c.friction >= 0.0, "ContactParameters.friction",
                     "non-negative and finite");
+  require_parameter(c.reaction_radius_scale, c.reaction_radius_scale >= 1.0 && c.reaction_radius_scale <= 2.0,
+                    "ContactParameters.reaction_radius_scale", "in [1, 2]");
+  require_parameter(c.fluid_patch_radius, std::isfinite(c.fluid_patch_radius) && c.fluid_patch_radius >= 0.0,
+                    "ContactParameters.fluid_patch_radius", "non-negative and finite");
 }
 
 void validate_window(double window) {

@@ -50,6 +50,17 @@ struct ContactParameters {
   double friction = 0.0;       // Coulomb coefficient, >= 0
   double solid_damping_ratio = 0.0;  // damping_ratio of solid particles (ParticleInterface::solid), >= 0
   bool spread_reaction = false;      // spread a particle's reaction over the nodes within its radius (reaction_patch.hpp)
+  // The reaction patch's radius over the contact radius, in [1, 2]: where
+  // the contact radius was made smaller than the particle (the springs of
+  // supported water start at half the radius sent), the reaction still
+  // covers the particle. At most 2: the face hash holds the faces within
+  // 2 r_max of a point (face_hash.hpp).
+  double reaction_radius_scale = 1.0;
+  // > 0: a fluid particle's (not solid) reaction is spread over this radius
+  // (m) instead, the radius over which the surface support spreads its
+  // planes' reactions (surface_support.hpp): the fluid's load is resolved at
+  // the kernel's scale whether a plane or a spring holds the particle.
+  double fluid_patch_radius = 0.0;
 };
 
 // Each throws std::invalid_argument naming the offending field and value.

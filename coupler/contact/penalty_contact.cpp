@@ -67,7 +67,9 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
   find_and_resolve_contacts(predicted_particles_, predicted_surface_, parameters, window, reference);
   carry_penetrations(predicted_particles_);
   if (parameters.spread_reaction) patch_.prepare(predicted_surface_);
-  scatter_reactions(predicted_particles_, predicted_surface_, parameters.spread_reaction);
+  if (parameters.spread_reaction && parameters.fluid_patch_radius > 0.0)
+    fluid_patch_hash_.build(predicted_surface_, 0.5 * parameters.fluid_patch_radius);
+  scatter_reactions(predicted_particles_, predicted_surface_, parameters);
   count_particles_behind(predicted_particles_);
   return result_;
 }
@@ -245,13 +247,17 @@ void PenaltyContact::carry_penetrations(const ParticleInterface& particles) {
 }
 
 void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const SurfaceInterface& surface,
-                                       bool spread) {
+                                       const ContactParameters& parameters) {
   // Serial: several particles may push on the same node. The reaction -F is
   // distributed to the segment nodes with the shape functions at the contact
   // point, f_a = -N_a(xi_c, eta_c) F (Hallquist, Goudreau & Benson 1985;
   // LS-DYNA Theory Manual, contact chapter), so momentum is conserved; with
-  // `spread`, a particle larger than its face spreads it over the nodes
-  // within its radius instead (reaction_patch.hpp).
+  // spread_reaction, a particle larger than its face spreads it over the
+  // nodes within its radius (times reaction_radius_scale) instead
+  // (reaction_patch.hpp).
+  // A fluid particle's reaction covers fluid_patch_radius where that is set.
+  const bool spread = parameters.spread_reaction;
+  const bool fluid_patch = spread && parameters.fluid_patch_radius > 0.0;
   result_.normal_force_sum = 0.0;
   result_.penalty_energy = 0.0;
   result_.active_pairs = 0;
@@ -261,8 +267,12 @@ void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const
     const int face = result_.particle_face[i];
     if (face < 0) continue;
     const Eigen::Vector3d force(result_.particle_fx[i], result_.particle_fy[i], result_.particle_fz[i]);
-    if (!spread || !patch_.spread(hash_, surface, face, {point_x_[i], point_y_[i], point_z_[i]},
-                                  {normal_x_[i], normal_y_[i], normal_z_[i]}, particles.radius[i], force,
+    const bool fluid = fluid_patch && (particles.solid.empty() || !particles.solid[i]);
+    if (!spread || !patch_.spread(fluid ? fluid_patch_hash_ : hash_, surface, face, {point_x_[i], point_y_[i], point_z_[i]},
+                                  {normal_x_[i], normal_y_[i], normal_z_[i]},
+                                  fluid ? parameters.fluid_patch_radius
+                                        : parameters.reaction_radius_scale * particles.radius[i],
+                                  force,
                                   result_.node_fx, result_.node_fy, result_.node_fz)) {
       const auto shape = bilinear_shape_functions(result_.particle_xi[i], result_.particle_eta[i]);
       const auto& nodes = surface.faces[face];

@@ -50,10 +50,12 @@ class PenaltyContact {
   void find_and_resolve_contacts(const ParticleInterface& particles, const SurfaceInterface& surface,
                                  const ContactParameters& parameters, double window, double reference);
   void carry_penetrations(const ParticleInterface& particles);
-  void scatter_reactions(const ParticleInterface& particles, const SurfaceInterface& surface, bool spread);
+  void scatter_reactions(const ParticleInterface& particles, const SurfaceInterface& surface,
+                         const ContactParameters& parameters);
   void count_particles_behind(const ParticleInterface& particles);
 
   FaceHash hash_;
+  FaceHash fluid_patch_hash_;  // the faces within fluid_patch_radius, when set
   // Both sides moved to mid-window; buffers reused from window to window.
   ParticleInterface predicted_particles_;
   SurfaceInterface predicted_surface_;

@@ -40,16 +40,14 @@ void ReactionPatch::prepare(const SurfaceInterface& surface) {
     if (v.squaredNorm() > 0.0) v.normalize();
 }
 
-bool ReactionPatch::spread(const FaceHash& hash, const SurfaceInterface& surface, int face,
-                           const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double radius,
-                           const Eigen::Vector3d& force, std::vector<double>& node_fx, std::vector<double>& node_fy,
-                           std::vector<double>& node_fz) {
+bool ReactionPatch::weigh(const FaceHash& hash, const SurfaceInterface& surface, int face,
+                          const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double radius) {
+  nodes_.clear();
+  weights_.clear();
   if (!(kFaceToRadius * hash.face_extent(face) < radius)) return false;  // the hash's extent: the largest edge of the face's box
   // Every face with a node within r of the point is a candidate of its cell:
   // the hash inflates each face's box by at least 2 r_max (face_hash.hpp).
-  nodes_.clear();
-  weights_.clear();
-  ++spread_count_;  // a node is looked at once per spread (faces share nodes)
+  ++spread_count_;  // a node is looked at once per patch (faces share nodes)
   const double inverse_r2 = 1.0 / (radius * radius);
   double total = 0.0;
   for (const int f : hash.candidates(point)) {
@@ -65,12 +63,24 @@ bool ReactionPatch::spread(const FaceHash& hash, const SurfaceInterface& surface
       total += w;
     }
   }
-  if (!(total > 0.0)) return false;
+  if (!(total > 0.0)) {
+    nodes_.clear();
+    weights_.clear();
+    return false;
+  }
+  for (double& w : weights_) w /= total;
+  return true;
+}
+
+bool ReactionPatch::spread(const FaceHash& hash, const SurfaceInterface& surface, int face,
+                           const Eigen::Vector3d& point, const Eigen::Vector3d& normal, double radius,
+                           const Eigen::Vector3d& force, std::vector<double>& node_fx, std::vector<double>& node_fy,
+                           std::vector<double>& node_fz) {
+  if (!weigh(hash, surface, face, point, normal, radius)) return false;
   for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    const double share = weights_[k] / total;
-    node_fx[nodes_[k]] -= share * force.x();
-    node_fy[nodes_[k]] -= share * force.y();
-    node_fz[nodes_[k]] -= share * force.z();
+    node_fx[nodes_[k]] -= weights_[k] * force.x();
+    node_fy[nodes_[k]] -= weights_[k] * force.y();
+    node_fz[nodes_[k]] -= weights_[k] * force.z();
   }
   return true;
 }

@@ -35,10 +35,20 @@ class ReactionPatch {
   // Nodal areas and normals of this surface; buffers are reused.
   void prepare(const SurfaceInterface& surface);
 
-  // Adds -force spread over the nodes under the patch of radius `radius` at
-  // the contact point `point` (normal `normal`) to node_f*. Returns false,
-  // adding nothing, when the face is not smaller than radius / 1.5 or no node
-  // faces the particle within its radius: the caller uses the shape functions.
+  // The nodes under the patch of radius `radius` at the point `point`
+  // (normal `normal`) on `face`, and their shares w_n / sum w_m (which sum to
+  // 1), in nodes() and shares() until the next call. Returns false, with no
+  // nodes, when the face is not smaller than radius / 1.5 or no node faces
+  // the point within the radius: the caller uses the shape functions. The
+  // hash must hold every face with a node within `radius` of the point in
+  // the point's cell (FaceHash::build with a particle radius >= radius / 2).
+  bool weigh(const FaceHash& hash, const SurfaceInterface& surface, int face, const Eigen::Vector3d& point,
+             const Eigen::Vector3d& normal, double radius);
+  const std::vector<int>& nodes() const { return nodes_; }
+  const std::vector<double>& shares() const { return weights_; }
+
+  // Adds -force spread over the nodes weigh() finds to node_f*; false, adding
+  // nothing, where weigh() is false.
   bool spread(const FaceHash& hash, const SurfaceInterface& surface, int face, const Eigen::Vector3d& point,
               const Eigen::Vector3d& normal, double radius, const Eigen::Vector3d& force, std::vector<double>& node_fx,
               std::vector<double>& node_fy, std::vector<double>& node_fz);
@@ -47,7 +57,7 @@ class ReactionPatch {
   std::vector<double> area_;                        // per node
   std::vector<Eigen::Vector3d> normal_;             // per node, unit (area-weighted)
   std::vector<int> nodes_;                          // of the patch being spread
-  std::vector<double> weights_;
+  std::vector<double> weights_;                     // shares, once weigh() is done
   std::vector<unsigned> stamp_;                     // per node: the spread that last took it
   unsigned spread_count_ = 0;
 };

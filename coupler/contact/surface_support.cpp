@@ -1,5 +1,7 @@
 #include "coupler/contact/surface_support.hpp"
 
+#include <algorithm>
+
 #include "coupler/contact/bilinear_quad.hpp"
 #include "coupler/contact/nearest_face.hpp"
 
@@ -30,12 +32,13 @@ bool crease_within(const FaceHash& hash, const SurfaceInterface& surface, const 
 void SupportPlanes::clear() {
   particle.clear();
   for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &vx, &vy, &vz}) v->clear();
-  nodes.clear();
-  weights.clear();
+  first.assign(1, 0);
+  node.clear();
+  share.clear();
 }
 
 const SupportPlanes& SurfaceSupport::find(const ParticleInterface& particles, const SurfaceInterface& surface,
-                                          double reach) {
+                                          double reach, double patch_radius) {
   planes_.clear();
   const std::size_t n = particles.size();
   if (n == 0 || surface.faces.empty() || !(reach > 0.0)) return planes_;
@@ -78,6 +81,9 @@ const SupportPlanes& SurfaceSupport::find(const ParticleInterface& particles, co
       normal_[3 * i + d] = s.normal[d];
     }
   }
+  // The reactions' patches, within the reach the hash holds.
+  patch_radius = std::min(patch_radius, reach);
+  if (patch_radius > 0.0) patch_.prepare(surface);
   for (std::size_t i = 0; i < n; ++i) {
     const int face = face_[i];
     if (face < 0) continue;
@@ -95,8 +101,18 @@ const SupportPlanes& SurfaceSupport::find(const ParticleInterface& particles, co
     planes_.vx.push_back(v.x());
     planes_.vy.push_back(v.y());
     planes_.vz.push_back(v.z());
-    planes_.nodes.push_back(nodes);
-    planes_.weights.push_back({shape[0], shape[1], shape[2], shape[3]});
+    const Eigen::Vector3d point(point_[3 * i], point_[3 * i + 1], point_[3 * i + 2]);
+    const Eigen::Vector3d normal(normal_[3 * i], normal_[3 * i + 1], normal_[3 * i + 2]);
+    if (patch_radius > 0.0 && patch_.weigh(hash_, surface, face, point, normal, patch_radius)) {
+      planes_.node.insert(planes_.node.end(), patch_.nodes().begin(), patch_.nodes().end());
+      planes_.share.insert(planes_.share.end(), patch_.shares().begin(), patch_.shares().end());
+    } else {
+      for (int a = 0; a < 4; ++a) {
+        planes_.node.push_back(nodes[a]);
+        planes_.share.push_back(shape[a]);
+      }
+    }
+    planes_.first.push_back(static_cast<std::uint32_t>(planes_.node.size()));
   }
   return planes_;
 }

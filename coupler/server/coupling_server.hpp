@@ -90,8 +90,12 @@ class CouplingServer {
   bool support_enabled_ = true;  // coupling.contact.surface_support
   // The planes sent with the last Advance, by node id: their reactions
   // arrive with the next State and act over the next window.
-  std::vector<std::array<long long, 4>> support_node_id_;
-  std::vector<std::array<double, 4>> support_weight_;
+  // This window's planes: the wire ids of the nodes of plane e's patch,
+  // support_node_id_[k] for k in [support_first_[e], support_first_[e + 1]),
+  // and their shares (SupportPlanes).
+  std::vector<std::uint32_t> support_first_{0};
+  std::vector<long long> support_node_id_;
+  std::vector<double> support_share_;
   std::vector<double> support_fx_, support_fy_, support_fz_;  // per local node, this window (N)
   double support_force_[3] = {0, 0, 0};  // their sum (N)
   double support_impulse_lost_ = 0;      // |impulse| whose nodes the surface no longer sent (N s)

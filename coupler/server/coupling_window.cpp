@@ -31,6 +31,10 @@ void CouplingServer::run_window() {
   const double radius_scale = support_reach > 0 ? kSupportedContactRadius : 1.0;
   if (radius_scale != 1.0)
     for (double& r : particles_.radius) r *= radius_scale;
+  // Their reactions still cover the particle sent, and a fluid particle's
+  // the patch of a support plane's (surface_support.hpp).
+  contact_params_.reaction_radius_scale = 1.0 / radius_scale;
+  contact_params_.fluid_patch_radius = SurfaceSupport::patch_radius(support_reach);  // 0 without support
 
   // The run-time guards on what the participants sent (docs/stability.md).
   if (auto why = RunGuards::non_finite(particles_, time_)) abort_run(*why);
@@ -177,7 +181,7 @@ void CouplingServer::run_window() {
                         jet.kinetic, jet.internal, energy_.jet_kinetic_energy_lost(), target.kinetic, target.internal,
                         target.dissipated, energy_.target_energy_gained(), energy_.contact_energy(), energy_.residual(),
                         r ? double(r->particles_behind) : 0.0, sph ? sph->state.particles().max_speed() : 0.0,
-                        support_force_[0], support_force_[1], support_force_[2], double(support_node_id_.size())};
+                        support_force_[0], support_force_[1], support_force_[2], double(support_first_.size() - 1)};
   history_.append(row);
   if (auto verdict = guards_.energy(energy_, time_)) {
     if (verdict->stop) abort_run(verdict->message);

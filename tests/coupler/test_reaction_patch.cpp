@@ -74,6 +74,61 @@ TEST(ReactionPatch, ASpreadReactionLoadsTheNodesWithinTheRadiusAndKeepsMomentumA
   EXPECT_NEAR(-r.node_fz[centre] / f.z(), 1.0 / weights, 1e-12);
 }
 
+// Supported water's springs start at half the radius it was sent with; its
+// reaction still covers the radius sent (reaction_radius_scale 2), not the
+// quarter of that area that the spring's radius would give.
+TEST(ReactionPatch, AContactRadiusHalfThePatchesLoadsTheNodesWithinTheScaledRadius) {
+  const SurfaceInterface surface = flat_grid();
+  ParticleInterface p;
+  add_particle(p, {0.2, 0.2, 0.5 * (kRadius - kDepth)}, Eigen::Vector3d::Zero(), 1e-3, 0.5 * kRadius);
+  ContactParameters c = spreading();
+  c.reaction_radius_scale = 2.0;
+  PenaltyContact contact;
+  const ContactResult& r = contact.compute(p, surface, c, 1e-4);
+  ASSERT_EQ(r.active_pairs, 1);
+  const double fz = r.particle_fz[0];
+  ASSERT_GT(fz, 0.0);
+  int loaded = 0, within = 0;
+  double sum = 0;
+  for (std::size_t n = 0; n < surface.node_count(); ++n) {
+    const double d = std::hypot(surface.x[n] - 0.2, surface.y[n] - 0.2);
+    within += d < kRadius * (1 - 1e-9);
+    loaded += std::abs(r.node_fz[n]) > 1e-9 * fz;
+    sum += r.node_fz[n];
+  }
+  EXPECT_EQ(loaded, within);
+  EXPECT_NEAR(sum, -fz, 1e-12 * fz);
+  c.reaction_radius_scale = 2.5;  // beyond what the face hash holds
+  EXPECT_THROW(contact.compute(p, surface, c, 1e-4), std::invalid_argument);
+}
+
+// With surface support a fluid particle's reaction covers the support's
+// patch radius (the fluid is resolved at the kernel's scale), a solid
+// grain's its own radius.
+TEST(ReactionPatch, AFluidParticleCoversTheFluidPatchRadiusAndASolidOneItsOwn) {
+  const SurfaceInterface surface = flat_grid();
+  constexpr double kPatch = 2.0 * kRadius;
+  for (const bool solid : {false, true}) {
+    ParticleInterface p = pressed_particle();
+    p.solid.assign(1, solid ? 1 : 0);
+    ContactParameters c = spreading();
+    c.fluid_patch_radius = kPatch;
+    PenaltyContact contact;
+    const ContactResult& r = contact.compute(p, surface, c, 1e-4);
+    ASSERT_EQ(r.active_pairs, 1);
+    const double fz = r.particle_fz[0], reach = solid ? kRadius : kPatch;
+    int loaded = 0, within = 0;
+    double sum = 0;
+    for (std::size_t n = 0; n < surface.node_count(); ++n) {
+      within += std::hypot(surface.x[n] - 0.2, surface.y[n] - 0.2) < reach * (1 - 1e-9);
+      loaded += std::abs(r.node_fz[n]) > 1e-9 * fz;
+      sum += r.node_fz[n];
+    }
+    EXPECT_EQ(loaded, within) << (solid ? "solid" : "fluid");
+    EXPECT_NEAR(sum, -fz, 1e-12 * fz);
+  }
+}
+
 TEST(ReactionPatch, FacesAsLargeAsTheParticleKeepTheShapeFunctions) {
   // A face of 0.04 is not smaller than r / 1.5 = 0.033: the four corners of
   // the contact face take it all, bitwise as without spreading.

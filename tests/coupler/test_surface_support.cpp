@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "coupler/contact/surface_support.hpp"
 #include "contact_test_meshes.hpp"
@@ -39,7 +40,7 @@ TEST(SurfaceSupport, ParticlesInFrontWithinTheReachGetTheTangentPlaneAtTheirNear
   testing::add_particle(p, {3.5e-3, 0.5e-3, 0.9 * kReach}, zero, 1e-9, 5e-5);  // in front, within reach
   testing::add_particle(p, {4e-3 + 0.5 * kReach, 1e-3, 0.5 * kReach}, zero, 1e-9, 5e-5);  // beyond the rim
   SurfaceSupport support;
-  const SupportPlanes& planes = support.find(p, surface, kReach);
+  const SupportPlanes& planes = support.find(p, surface, kReach, SurfaceSupport::patch_radius(kReach));
   ASSERT_EQ(planes.size(), 2u);
   const std::size_t expected[] = {0, 3};
   for (std::size_t e = 0; e < 2; ++e) {
@@ -55,7 +56,7 @@ TEST(SurfaceSupport, ParticlesInFrontWithinTheReachGetTheTangentPlaneAtTheirNear
     EXPECT_NEAR(planes.vy[e], w.y(), 1e-12);
     EXPECT_NEAR(planes.vz[e], w.z(), 1e-12);
     double sum = 0;
-    for (double n : planes.weights[e]) sum += n;
+    for (std::uint32_t k = planes.first[e]; k < planes.first[e + 1]; ++k) sum += planes.share[k];
     EXPECT_NEAR(sum, 1.0, 1e-12);
   }
 }
@@ -93,7 +94,7 @@ TEST(SurfaceSupport, NoPlaneWhereAFaceThatTurnsMoreThanThirtyDegreesIsWithinTheR
     testing::add_particle(p, near_fold, zero, 1e-9, 5e-5);
     testing::add_particle(p, far_from_fold, zero, 1e-9, 5e-5);
     SurfaceSupport support;
-    const SupportPlanes& planes = support.find(p, kinked_surface(degrees), kReach);
+    const SupportPlanes& planes = support.find(p, kinked_surface(degrees), kReach, 0.0);
     const bool crease = degrees > 30.0;
     ASSERT_EQ(planes.size(), crease ? 1u : 2u) << degrees << " deg";
     EXPECT_EQ(planes.particle.back(), 1u) << degrees << " deg";
@@ -101,14 +102,64 @@ TEST(SurfaceSupport, NoPlaneWhereAFaceThatTurnsMoreThanThirtyDegreesIsWithinTheR
   }
 }
 
+// A water lattice of spacing s over faces of s / 4 (the coarse AWJM case's
+// 0.1275 mm lattice on its finest target is about that), every plane
+// reporting the same impulse: spread over R = reach / 2 the surface takes a
+// uniform load, where the shape functions of each plane's face made point
+// loads (a node between particles took nothing). The reference is the sum of
+// the patches' weights 1 - d^2 / R^2 over the lattice, which at R = 1.85 s
+// on this node lattice varies by 3.5 % (kUniformLoad: with margin).
+TEST(SurfaceSupport, AUniformLatticeOfPlanesLoadsAFinerSurfaceUniformlyAndKeepsItsMomentum) {
+  constexpr double kSpacing = 1e-4;          // particle spacing s, m
+  constexpr int kLattice = 12;               // particles per side
+  constexpr int kFacesPerSpacing = 4;
+  constexpr double kSupportReach = 3.7 * kSpacing;  // 2 h + r with h = 1.6 s, r = s / 2
+  constexpr double kUniformLoad = 0.05;      // largest relative deviation of the interior load per area
+  std::mt19937 rng(3);
+  const int faces = kLattice * kFacesPerSpacing;
+  const double side = kSpacing / kFacesPerSpacing;
+  const SurfaceInterface surface = testing::make_grid_surface(faces, faces, side, 0.0, 1e-6, 0.0, rng);
+  ParticleInterface p;
+  for (int j = 0; j < kLattice; ++j)
+    for (int i = 0; i < kLattice; ++i)
+      testing::add_particle(p, {(i + 0.5) * kSpacing, (j + 0.5) * kSpacing, 0.5 * kSpacing}, Eigen::Vector3d::Zero(),
+                            1e-9, 0.5 * kSpacing);
+  SurfaceSupport support;
+  const SupportPlanes& planes = support.find(p, surface, kSupportReach, SurfaceSupport::patch_radius(kSupportReach));
+  ASSERT_EQ(planes.size(), p.size());
+  std::vector<double> load(surface.node_count(), 0.0);
+  double total = 0.0;
+  for (std::size_t e = 0; e < planes.size(); ++e)
+    for (std::uint32_t k = planes.first[e]; k < planes.first[e + 1]; ++k) {
+      load[planes.node[k]] += planes.share[k];
+      total += planes.share[k];
+    }
+  EXPECT_NEAR(total, double(planes.size()), 1e-9);  // each plane's impulse, whole
+  // Nodes at least R + s from the lattice's edge take every patch that
+  // would cover them on an endless lattice; all have the same area.
+  const double margin = 0.5 * kSupportReach + kSpacing, far = kLattice * kSpacing - margin;
+  std::vector<double> interior;
+  for (std::size_t n = 0; n < surface.node_count(); ++n)
+    if (surface.x[n] > margin && surface.x[n] < far && surface.y[n] > margin && surface.y[n] < far)
+      interior.push_back(load[n]);
+  ASSERT_GT(interior.size(), 100u);
+  double mean = 0.0;
+  for (double l : interior) mean += l / interior.size();
+  for (double l : interior) EXPECT_NEAR(l / mean, 1.0, kUniformLoad);
+  // Without spreading (patch radius 0), each plane's face's four corners.
+  const SupportPlanes& point_loads = support.find(p, surface, kSupportReach, 0.0);
+  ASSERT_EQ(point_loads.size(), p.size());
+  for (std::size_t e = 0; e < point_loads.size(); ++e) EXPECT_EQ(point_loads.first[e + 1] - point_loads.first[e], 4u);
+}
+
 TEST(SurfaceSupport, NoReachOrNoFacesGiveNoPlanes) {
   const SurfaceInterface surface = flat_surface(Eigen::Vector3d::Zero());
   ParticleInterface p;
   testing::add_particle(p, {1e-3, 1e-3, 1e-4}, Eigen::Vector3d::Zero(), 1e-9, 5e-5);
   SurfaceSupport support;
-  EXPECT_EQ(support.find(p, surface, 0.0).size(), 0u);
-  EXPECT_EQ(support.find(p, SurfaceInterface{}, kReach).size(), 0u);
-  EXPECT_EQ(support.find(p, surface, kReach).size(), 1u);
+  EXPECT_EQ(support.find(p, surface, 0.0, 0.0).size(), 0u);
+  EXPECT_EQ(support.find(p, SurfaceInterface{}, kReach, 0.0).size(), 0u);
+  EXPECT_EQ(support.find(p, surface, kReach, SurfaceSupport::patch_radius(kReach)).size(), 1u);
 }
 
 }  // namespace

@@ -17,7 +17,11 @@
 //   reports within 1 % (Newton's third law: the coupler hands both sides
 //   equal and opposite forces);
 // - the 100 MPa run takes under 2 minutes and erodes target material;
-// - the depth of penetration increases with pressure (the paper's Fig. 6).
+// - the cut deepens with pressure (the paper's Fig. 6): the eroded volume and
+//   the largest depth of penetration of the run increase from 100 to 200 to
+//   350 MPa. The final depth on the axis is printed, not compared: it moves
+//   in whole eroded layers of the 0.055 mm cells there, and at 100 and
+//   200 MPa it can end in the same layer while the crater widens.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -114,15 +118,22 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   EXPECT_GT(std::sqrt(size), 0.1 * std::abs(p0[2]));  // the jet really hit
   EXPECT_LT(std::sqrt(difference / size), kMomentumTolerance);
 
-  // Depth of penetration against pressure.
-  std::vector<double> depth;
-  for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350"})
-    depth.push_back(result(out + "/runs/" + run, "fem_solver_summary.json", "penetration_depth"));
-  std::printf("depth of penetration: %.4g mm (100 MPa), %.4g mm (200 MPa), %.4g mm (350 MPa)\n", 1e3 * depth[0],
-              1e3 * depth[1], 1e3 * depth[2]);
+  // The cut against pressure.
+  std::vector<double> depth, deepest, volume;
+  for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350"}) {
+    const std::string dir = out + "/runs/" + run;
+    depth.push_back(result(dir, "fem_solver_summary.json", "penetration_depth"));
+    deepest.push_back(result(dir, "fem_solver_summary.json", "penetration_depth_max"));
+    volume.push_back(result(dir, "fem_solver_summary.json", "eroded_volume"));
+  }
+  for (int k = 0; k < 3; ++k)
+    std::printf("%s MPa: depth %.4g mm, largest depth %.4g mm, eroded volume %.4g mm^3\n",
+                k == 0 ? "100" : k == 1 ? "200" : "350", 1e3 * depth[k], 1e3 * deepest[k], 1e9 * volume[k]);
   EXPECT_GT(depth[0], 0);
-  EXPECT_GT(depth[1], depth[0]);
-  EXPECT_GT(depth[2], depth[1]);
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_GT(deepest[k], deepest[k - 1]) << k;
+    EXPECT_GT(volume[k], volume[k - 1]) << k;
+  }
 }
 
 }  // namespace
