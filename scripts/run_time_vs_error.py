@@ -9,6 +9,7 @@ Sample runs:
     scripts/run_time_vs_error.py --case jet_on_plate    # about 8 minutes
     scripts/run_time_vs_error.py --docs                 # and write the table into docs/performance.md
     scripts/run_time_vs_error.py --reuse                # run again only what changed in OUT
+    scripts/run_time_vs_error.py --check                # only write every case and have the coupler check it
 
 What runs, for each case (one setting changed at a time from the case as it
 stands, then every resolution setting at its finest at once):
@@ -43,7 +44,12 @@ per case), and the runs under OUT/runs/<case>/<setting>/. The table is
 printed; with --docs it replaces the one between the markers in
 docs/performance.md.
 
-Exit code: 0 all runs done, 1 a run failed, 2 a bad argument or case.
+--check runs nothing: it writes each setting's case to OUT/cases/ and has
+`coupler --check` (from AWJ_BIN_DIR, default build/bin) accept it, and
+checks that every setting but the case itself changed the case's text.
+
+Exit code: 0 all runs done (or all cases accepted), 1 a run failed, 2 a bad
+argument, or a case that cannot be edited or that the checker refuses.
 """
 
 import argparse
@@ -294,23 +300,57 @@ def write_docs(text_block):
         f.write(head + DOCS_BEGIN + "\n" + text_block + "\n" + DOCS_END + tail)
 
 
+def edited(case, setting, edit, base):
+    return re.sub(r'^title:\s*"[^"]*"', f'title: "{case}_{setting}"', edit(base, case), count=1, flags=re.M)
+
+
+def check_cases(cases, out):
+    coupler = os.path.join(os.environ.get("AWJ_BIN_DIR", os.path.join(ROOT, "build", "bin")), "coupler")
+    os.makedirs(os.path.join(out, "cases"), exist_ok=True)
+    bad = 0
+    for case in cases:
+        base = open(os.path.join(ROOT, "cases", case + ".textproto")).read()
+        default = edited(case, "default", lambda t, c: t, base)
+        for setting, label, edit in SETTINGS:
+            try:
+                text = edited(case, setting, edit, base)
+            except CaseError as e:
+                print(f"{case} {label}: cannot be made: {e}")
+                bad += 1
+                continue
+            path = os.path.join(out, "cases", f"{case}_{setting}.textproto")
+            with open(path, "w") as f:
+                f.write(text)
+            same = setting != "default" and text.replace(f"{case}_{setting}", f"{case}_default") == default
+            r = subprocess.run([coupler, "--check", "--case", path], capture_output=True, text=True)
+            if r.returncode != 0 or same:
+                why = "changes nothing" if same else (r.stdout + r.stderr).strip().splitlines()[-1]
+                print(f"{case} {label}: refused: {why}")
+                bad += 1
+            else:
+                print(f"{case} {label}: accepted")
+    return 2 if bad else 0
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--case", choices=CASES, action="append", help="only this case (repeatable; default both)")
     p.add_argument("--out", default="out/run_time_vs_error", help="output folder (default %(default)s)")
     p.add_argument("--docs", action="store_true", help="write the table into docs/performance.md")
+    p.add_argument("--check", action="store_true", help="write and check every case, run nothing")
     p.add_argument("--reuse", action="store_true",
                    help="keep a run of OUT whose case is unchanged and that ended well, instead of running it again")
     args = p.parse_args(argv)
     out = os.path.abspath(args.out)
+    if args.check:
+        return check_cases(args.case or CASES, out)
     by_case, keys_of, blocks, all_rows = {}, {}, [], []
     for c, case in enumerate(args.case or CASES):
         base = open(os.path.join(ROOT, "cases", case + ".textproto")).read()
         rows = []
         for s, (setting, label, edit) in enumerate(SETTINGS):
             try:
-                text = re.sub(r'^title:\s*"[^"]*"', f'title: "{case}_{setting}"', edit(base, case), count=1,
-                              flags=re.M)
+                text = edited(case, setting, edit, base)
             except CaseError as e:
                 print(f"run_time_vs_error.py: cases/{case}.textproto, setting {setting}: {e}", file=sys.stderr)
                 return 2
