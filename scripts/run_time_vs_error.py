@@ -180,20 +180,9 @@ def steady_force(run_dir, text):
 
 def quantities(case, run_dir, text):
     coupler = read_json(os.path.join(run_dir, "coupler_summary.json"))
-    results = coupler.get("results", coupler)
-
-    def find(mapping, key):
-        if isinstance(mapping, dict):
-            if key in mapping:
-                return mapping[key]
-            for v in mapping.values():
-                found = find(v, key)
-                if found is not None:
-                    return found
-        return None
-
-    impulse = find(coupler, "impulse_on_surface")
-    q = {"impulse_Ns": abs(impulse[2]) if impulse else float("nan")}
+    results = coupler["results"]
+    balance = results["energy_balance"]
+    q = {"impulse_Ns": abs(results["impulse_on_surface"][2])}
     if case == "jet_on_plate":
         q["steady_force_N"] = steady_force(run_dir, text)
     else:
@@ -201,10 +190,9 @@ def quantities(case, run_dir, text):
         q["depth_mm"] = 1e3 * fem["penetration_depth"]
         q["eroded_volume_mm3"] = 1e9 * fem["eroded_volume"]
         q["plastic_work_mJ"] = 1e3 * fem["plastic_work"]
-    lost = find(results, "jet_kinetic_energy_lost")
-    residual = find(results, "residual")
-    q["residual_percent"] = 100 * residual / lost if lost else float("nan")
-    q["wall_s"] = find(coupler, "wall_seconds")
+    lost = balance["jet_kinetic_energy_lost"]
+    q["residual_percent"] = 100 * balance["residual"] / lost if lost else float("nan")
+    q["wall_s"] = coupler["wall_seconds"]
     return q
 
 

@@ -19,7 +19,6 @@
 // patches of a square lattice of spacing s overlap (R about 2 s for
 // h = 1.6 s) and their sum is uniform to within a few per cent.
 
-#include <array>
 #include <cstdint>
 #include <vector>
 

@@ -3,7 +3,6 @@
 // its part of the case, then runs the window loop (collect states, size the
 // window, compute contact, send forces) until the end time, and records the
 // per-window history. Any participant error or loss ends the run for all.
-#include <array>
 #include <chrono>
 #include <memory>
 #include <string>
