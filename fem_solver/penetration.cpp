@@ -114,4 +114,27 @@ double crater_volume(const Nodes& nodes, const std::vector<std::array<int, 4>>& 
   return sum * cell * cell;
 }
 
+double mean_footprint_depth(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
+                            const PenetrationProbe& probe, double through_depth) {
+  const double radius = probe.footprint_radius;
+  if (!(radius > 0.0)) return 0.0;
+  const int cells = kCraterCells;
+  const double cell = 2.0 * radius / cells;
+  const Vec along = probe.direction.cross(probe.across);
+  double sum = 0.0;
+  long inside = 0;
+#pragma omp parallel for reduction(+ : sum, inside) schedule(dynamic, 1)
+  for (int i = 0; i < cells; ++i) {
+    const double u = -radius + (i + 0.5) * cell;
+    for (int j = 0; j < cells; ++j) {
+      const double v = -radius + (j + 0.5) * cell;
+      if (u * u + v * v > radius * radius) continue;
+      const Vec entry = probe.entry + u * probe.across + v * along;
+      sum += std::max(depth_along_line(nodes, exterior_faces, entry, probe.direction, through_depth), 0.0);
+      ++inside;
+    }
+  }
+  return inside > 0 ? sum / static_cast<double>(inside) : 0.0;
+}
+
 }  // namespace awj::fem

@@ -38,6 +38,7 @@ struct PenetrationProbe {
   Eigen::Vector3d across = Eigen::Vector3d::UnitX();         // unit, perpendicular to direction
   double half_width = 2e-3;                                  // m, > 0
   int points = 41;                                           // >= 2
+  double footprint_radius = 0.0;                             // m, for mean_depth; 0: none
 };
 
 // The cut-through depth: max over all nodes of (x0 - entry).d (initial
@@ -71,5 +72,16 @@ std::vector<double> crater_profile(const Nodes& nodes, const std::vector<std::ar
 inline constexpr int kCraterCells = 81;
 double crater_volume(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
                      const PenetrationProbe& probe, double through_depth);
+
+// The mean depth over the jet's footprint, the disc of radius
+// probe.footprint_radius about the entry in the plane: the mean of
+// max(depth, 0) over the centres of the kCraterCells^2 cells of the disc's
+// bounding square that lie inside it (the midpoint rule of crater_volume), so
+// it is the crater's volume under the jet divided by the footprint's area.
+// Where a few grains have struck, the depth on the axis is whether one of
+// them hit it, a single layer of elements; this mean converges with the
+// mesh as the crater's volume does. 0 when footprint_radius is 0.
+double mean_footprint_depth(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
+                            const PenetrationProbe& probe, double through_depth);
 
 }  // namespace awj::fem

@@ -227,6 +227,7 @@ void check_penetration(const Checker& k, const Scope& fem) {
   across->set_x(a[0]), across->set_y(a[1]), across->set_z(a[2]);
   k.number(p, "profile_half_width", length_range(), 2e-3);
   k.number(p, "profile_points", between(2, 10000, "points"), 41.0);
+  k.zero_or_number(p, "footprint_radius", length_range(), 0.0);
 }
 
 // The dilatational wave speed of an isotropic elastic solid.

@@ -13,7 +13,9 @@ fem.mesh axes (`x { ... }`, `y { ... }`, `z { ... }` lines, each with one
 and every cell shrinks by about the ratio, and its title by <title>_m<k>. The
 runs go one after the other through ./run_coupled.sh into OUT/runs/<title>/
 (AWJ_BIN_DIR as for run_coupled.sh). From each fem_solver_summary.json: the
-depth of penetration, the eroded volume and elements and the plastic work.
+depth of penetration on the axis, the mean depth over the jet's footprint
+(where fem.penetration has a footprint_radius), the eroded and crater volumes,
+the eroded elements and the plastic work.
 
 Printed and written to OUT/mesh_convergence.csv: each mesh's values and wall
 time, and for each value the change from the mesh before, relative to the finer
@@ -35,7 +37,8 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-QUANTITIES = (("penetration_depth", "depth_mm", 1e3), ("eroded_volume", "eroded_volume_mm3", 1e9),
+QUANTITIES = (("penetration_depth", "depth_mm", 1e3), ("mean_depth", "mean_depth_mm", 1e3),
+              ("eroded_volume", "eroded_volume_mm3", 1e9),
               ("crater_volume", "crater_volume_mm3", 1e9), ("plastic_work", "plastic_work_J", 1.0))
 AXIS_LINE = re.compile(r"^(\s*[xyz]\s*\{.*\bcells:\s*)(\d+)(.*)$")
 
@@ -110,7 +113,8 @@ def main(argv):
         wall = json.load(open(os.path.join(run_dir, "coupler_summary.json"))).get("wall_seconds", float("nan"))
         row = {"mesh": name, "level": level, "elements_eroded": fem["eroded_elements"], "wall_s": wall}
         for key, column, scale in QUANTITIES:
-            row[column] = fem[key] * scale
+            # mean_depth only where the case's fem.penetration has a footprint_radius.
+            row[column] = fem[key] * scale if key in fem else float("nan")
         rows.append(row)
         print(f"{name}: " + ", ".join(f"{c} {row[c]:.5g}" for _, c, _ in QUANTITIES) + f", wall {wall:.1f} s",
               flush=True)

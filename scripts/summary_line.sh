@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The line run_coupled.sh ends a finished run with: wall time, depth of
-# penetration (mm and um) and the deepest it reached, eroded and crater volume, plastic
+# penetration (mm and um), the deepest it reached and the mean under the jet,
+# eroded and crater volume, plastic
 # work, where the energy the run brought went (the target, the jet's heat, the
 # contact), the signed energy residual against it
 # (coupler/coupling/energy_balance.hpp), energy created said as such,
@@ -14,6 +15,7 @@ value() { [[ -f $1 ]] && sed -n "s/.*\"$2\": \([-+0-9.eE]*\).*/\1/p" "$1" | head
 wall=$(value "$out/coupler_summary.json" wall_seconds)
 depth=$(value "$out/fem_solver_summary.json" penetration_depth)
 deepest=$(value "$out/fem_solver_summary.json" penetration_depth_max)
+mean=$(value "$out/fem_solver_summary.json" mean_depth)
 volume=$(value "$out/fem_solver_summary.json" eroded_volume)
 crater=$(value "$out/fem_solver_summary.json" crater_volume)
 plastic=$(value "$out/fem_solver_summary.json" plastic_work)
@@ -27,6 +29,7 @@ behind=$(value "$out/coupler_summary.json" particles_behind)
 line="run_coupled.sh: done in $(awk -v w="${wall:-0}" 'BEGIN { printf "%.1f", w }') s"
 [[ -n $depth ]] && line+=$(awk -v d="$depth" 'BEGIN { printf ", depth of penetration %.4g mm (%.4g um)", 1e3 * d, 1e6 * d }')
 [[ -n $deepest ]] && line+=$(awk -v d="$deepest" 'BEGIN { printf ", deepest %.4g mm", 1e3 * d }')
+[[ -n $mean ]] && line+=$(awk -v d="$mean" 'BEGIN { printf ", mean depth under the jet %.4g mm", 1e3 * d }')
 [[ -n $volume ]] && line+=$(awk -v v="$volume" 'BEGIN { printf ", eroded volume %.4g mm^3", 1e9 * v }')
 [[ -n $crater ]] && line+=$(awk -v v="$crater" 'BEGIN { printf ", crater volume %.4g mm^3", 1e9 * v }')
 [[ -n $plastic ]] && line+=$(awk -v w="$plastic" 'BEGIN { printf ", plastic work %.4g mJ", 1e3 * w }')

@@ -137,7 +137,7 @@ Config config_from_case(const cases::FemCase& c) {
     // perpendicular to it (protocol/case_checks.cpp).
     const cases::PenetrationProbe& p = c.penetration();
     k.penetration = PenetrationProbe{vec(p.entry()), vec(p.direction()), vec(p.profile_direction()),
-                                     p.profile_half_width(), p.profile_points()};
+                                     p.profile_half_width(), p.profile_points(), p.footprint_radius()};
   }
   return k;
 }

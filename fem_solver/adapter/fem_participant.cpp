@@ -312,6 +312,9 @@ std::string FemParticipant::finish(bool ok, const std::string& why) {
       r.set("penetration_depth", depth_);
       r.set("penetration_depth_max", depth_max_);
       r.set("crater_volume", crater_volume(solver_->nodes(), solver_->surface_faces(), *probe_, through_depth_));
+      if (probe_->footprint_radius > 0.0)
+        r.set("mean_depth",
+              mean_footprint_depth(solver_->nodes(), solver_->surface_faces(), *probe_, through_depth_));
     }
     std::vector<double> impulses;
     for (std::size_t w = 0; w < peak_wall_force_.size(); ++w) impulses.push_back(solver_->wall_impulse_normal(int(w)));

@@ -173,3 +173,44 @@ TEST(CraterVolume, AnErodedPitIsItsVolumeWithinTheHalfCellBandOfItsRim) {
 
 }  // namespace
 }  // namespace awj::fem
+
+namespace awj::fem {
+namespace {
+
+// The mean depth over a footprint of radius `radius` about the top's centre.
+double footprint_mean(const Target& b, double radius) {
+  PenetrationProbe probe;
+  probe.entry = {2 * kH, 2 * kH, kTop};
+  probe.footprint_radius = radius;
+  return mean_footprint_depth(b.nodes, b.faces(), probe, through_depth(b.nodes, probe.entry, kDown));
+}
+
+TEST(MeanFootprintDepth, IsTheDropOfAUniformlyPushedTopAndZeroWithoutAFootprint) {
+  // Exact: the depth is the drop on every line; tolerance round-off.
+  Target b = flat_box();
+  EXPECT_EQ(footprint_mean(b, 1.5 * kH), 0.0);
+  const double drop = 0.1 * kH;
+  for (int j = 0; j <= kNy; ++j)
+    for (int i = 0; i <= kNx; ++i) b.nodes.z[node(i, j, kNz)] -= drop;
+  EXPECT_NEAR(footprint_mean(b, 1.5 * kH), drop, 1e-12 * kH);
+  EXPECT_EQ(footprint_mean(b, 0.0), 0.0);
+}
+
+TEST(MeanFootprintDepth, IsThePitsDepthInsideItAndItsShareOfTheDiscAroundIt) {
+  // Four top elements eroded: a 2 x 2 x 1 mm pit centred on the entry.
+  Target b = flat_box();
+  for (int j = 1; j <= 2; ++j)
+    for (int i = 1; i <= 2; ++i) b.eroded[element(i, j, kNz - 1)] = 1;
+  // A footprint inside the pit: every line meets its floor 1 mm down.
+  EXPECT_NEAR(footprint_mean(b, 0.9 * kH), kH, 1e-12 * kH);
+  // A footprint of radius 2 mm holds the whole pit: the mean is the pit's
+  // volume over the disc's area, within the half-cell band along the pit's
+  // rim and the disc's edge (the midpoint rule counts a cell by its centre).
+  const double radius = 2 * kH, cell = 2 * radius / kCraterCells;
+  const double disc = M_PI * radius * radius, pit = 2 * kH * 2 * kH * kH;
+  const double band = (8 * kH * cell / 2 * kH + pit * 2 * M_PI * radius * cell / 2 / disc) / disc;
+  EXPECT_NEAR(footprint_mean(b, radius), pit / disc, band);
+}
+
+}  // namespace
+}  // namespace awj::fem

@@ -117,5 +117,16 @@ TEST(CaseFilePenetration, ProfilePointsOutsideTwoToTenThousandAreRefused) {
   }
 }
 
+TEST(CaseFilePenetration, FootprintRadiusIsOffByDefaultAndNegativeOrInfiniteIsRefused) {
+  EXPECT_EQ(read(kEntry).footprint_radius(), 0.0);
+  EXPECT_DOUBLE_EQ(read(std::string(kEntry) + "footprint_radius: 0.51e-3").footprint_radius(), 0.51e-3);
+  for (const auto& [bad, shown] : {std::pair{"-1e-3", "-0.001"}, std::pair{"inf", "inf"}}) {
+    const std::string m = refusal(with(std::string(kEntry) + "footprint_radius: " + bad));
+    EXPECT_NE(m.find(std::string("cases/bad.textproto:4: fem.penetration.footprint_radius = ") + shown),
+              std::string::npos)
+        << m;
+  }
+}
+
 }  // namespace
 }  // namespace awj::protocol
