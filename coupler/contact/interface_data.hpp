@@ -49,6 +49,11 @@ struct ContactParameters {
   double damping_ratio = 0.0;  // fraction of critical, c = 2 zeta sqrt(k_t mu), >= 0 (the case's default: 1)
   double friction = 0.0;       // Coulomb coefficient, >= 0
   double solid_damping_ratio = 0.0;  // damping_ratio of solid particles (ParticleInterface::solid), >= 0
+  // m* of a particle's stiffness s m*/dt^2: its own mass instead of the
+  // smaller of its and its face nodes' (penalty_contact.cpp), for the
+  // particles not marked solid and for the solid ones.
+  bool fluid_particle_mass = false;
+  bool solid_particle_mass = false;
   bool spread_reaction = false;      // spread a particle's reaction over the nodes within its radius (reaction_patch.hpp)
   // The reaction patch's radius over the contact radius, in [1, 2]: where
   // the contact radius was made smaller than the particle (the springs of

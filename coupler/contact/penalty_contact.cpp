@@ -78,7 +78,8 @@ void PenaltyContact::resize_buffers(std::size_t particle_count, std::size_t node
   // assign() keeps capacity, so steady-state windows do not allocate.
   for (auto* v : {&result_.particle_fx, &result_.particle_fy, &result_.particle_fz, &result_.particle_xi,
                   &result_.particle_eta, &normal_force_, &energy_, &penetration_, &ignored_, &stiffness_,
-                  &stiffness_time_, &behind_depth_, &point_x_, &point_y_, &point_z_, &normal_x_, &normal_y_, &normal_z_})
+                  &stiffness_time_, &tangent_, &closing_time_, &behind_depth_, &point_x_, &point_y_, &point_z_,
+                  &normal_x_, &normal_y_, &normal_z_})
     v->assign(particle_count, 0.0);
   result_.particle_face.assign(particle_count, -1);
   behind_face_.assign(particle_count, -1);
@@ -177,11 +178,23 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     // or a particle pushed faster by the water behind it) would release
     // energy it never stored. A harder push is taken by the stiffening
     // spring (penalty_spring.hpp) instead.
+    // With particle_mass m* is the particle's own mass. The face nodes' mass
+    // makes k_soft follow the element size (k ~ rho c^2 h where the target's
+    // step sets the window), so that a finer target takes each impact on a
+    // softer spring, longer and gentler (docs/awjm.md); the particle's makes
+    // it stiffer as the window shortens, towards a contact that does not
+    // give (the SOFT=1 idea: as stiff as the step allows). A grain's
+    // window is then bounded by the mobility of the patch its reaction is
+    // spread over (scatter_reactions), not of one face; water's stays its
+    // face's, because the patches of a layer of water overlap and share
+    // their nodes.
+    const bool particle_mass = solid ? parameters.solid_particle_mass : parameters.fluid_particle_mass;
+    const double stiffness_mass = particle_mass ? particles.mass[i] : smallest_mass;
     const double stop_stiffness = particles.mass[i] * approach_speed * approach_speed / (radius * radius);
     const double stiffness =
         carried_stiffness > 0.0
             ? carried_stiffness
-            : std::max(parameters.penalty_scale * smallest_mass * inverse_reference * inverse_reference, stop_stiffness);
+            : std::max(parameters.penalty_scale * stiffness_mass * inverse_reference * inverse_reference, stop_stiffness);
     stiffness_[i] = stiffness;
 
     const double gap = ignored - penetration;  // effective signed gap, < 0 in contact
@@ -201,9 +214,12 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     // Theory Manual, time step control), and the particle closes at most half
     // the gap left to it (the stiffness rises fast there): the next window
     // must not be longer.
-    double pair_time = damped * std::sqrt(reduced_mass / spring.tangent);
-    if (approach_speed > 0.0) pair_time = std::min(pair_time, 0.5 * std::max(barrier + gap, 0.01 * barrier) / approach_speed);
-    stiffness_time_[i] = pair_time;
+    double closing_time = 0.0;
+    if (approach_speed > 0.0) closing_time = 0.5 * std::max(barrier + gap, 0.01 * barrier) / approach_speed;
+    const double pair_time = damped * std::sqrt(reduced_mass / spring.tangent);
+    stiffness_time_[i] = closing_time > 0.0 ? std::min(pair_time, closing_time) : pair_time;
+    tangent_[i] = spring.tangent;
+    closing_time_[i] = closing_time;
 
     // f_n = f(p) - c v_n with c = 2 zeta sqrt(k_t mu) (LS-DYNA Theory Manual,
     // contact damping VDC as a fraction of critical), clipped at zero so the
@@ -281,7 +297,8 @@ void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const
         result_.node_fy[nodes[a]] -= shape[a] * force.y();
         result_.node_fz[nodes[a]] -= shape[a] * force.z();
       }
-    }
+    } else if (parameters.solid_particle_mass && !fluid && !particles.solid.empty() && particles.solid[i])
+      bound_by_patch(i, particles.mass[i], surface, parameters.solid_damping_ratio);
     result_.normal_force_sum += normal_force_[i];
     result_.penalty_energy += energy_[i];
     ++result_.active_pairs;
@@ -295,6 +312,22 @@ void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const
   for (std::size_t a = 0; a < result_.node_fx.size(); ++a)
     total += Eigen::Vector3d(result_.node_fx[a], result_.node_fy[a], result_.node_fz[a]);
   result_.total_force_on_surface = total;
+}
+
+void PenaltyContact::bound_by_patch(std::size_t i, double particle_mass, const SurfaceInterface& surface,
+                                    double zeta) {
+  // The patch's mass at the load, 1 / sum w_n^2 / m_n: a force spread as
+  // w_n F changes the load's velocity sum w_n dv_n = (sum w_n^2 / m_n) F dt,
+  // as the face's shape functions do in find_and_resolve_contacts.
+  double mobility = 0.0;
+  const auto& nodes = patch_.nodes();
+  const auto& shares = patch_.shares();
+  for (std::size_t k = 0; k < nodes.size(); ++k) mobility += shares[k] * shares[k] / surface.mass[nodes[k]];
+  assert(mobility > 0.0 && tangent_[i] > 0.0);
+  const double patch_mass = 1.0 / mobility;
+  const double reduced_mass = particle_mass * patch_mass / (particle_mass + patch_mass);
+  const double pair_time = (std::sqrt(1.0 + zeta * zeta) - zeta) * std::sqrt(reduced_mass / tangent_[i]);
+  stiffness_time_[i] = closing_time_[i] > 0.0 ? std::min(pair_time, closing_time_[i]) : pair_time;
 }
 
 void PenaltyContact::count_particles_behind(const ParticleInterface& particles) {

@@ -52,6 +52,10 @@ class PenaltyContact {
   void carry_penetrations(const ParticleInterface& particles);
   void scatter_reactions(const ParticleInterface& particles, const SurfaceInterface& surface,
                          const ContactParameters& parameters);
+  // With solid_particle_mass: particle i's window bound, stiffness_time_[i],
+  // from the mobility of the patch its reaction was just spread over
+  // (patch_.nodes(), patch_.shares()) instead of its face's.
+  void bound_by_patch(std::size_t i, double particle_mass, const SurfaceInterface& surface, double zeta);
   void count_particles_behind(const ParticleInterface& particles);
 
   FaceHash hash_;
@@ -80,6 +84,8 @@ class PenaltyContact {
   bool surface_changed_ = true;
   std::vector<double> penetration_, ignored_, stiffness_;  // per particle of this window
   std::vector<double> stiffness_time_;  // sqrt(mu/k) of its spring, 0: none
+  std::vector<double> tangent_;         // its spring's tangent stiffness this window (N/m), 0: none
+  std::vector<double> closing_time_;    // half the time to close the gap left to it (s), 0: not closing
   std::vector<double> behind_depth_;    // > r: the centre is this far behind a face
   // The contact point and normal of each active pair, for the reaction patch.
   std::vector<double> point_x_, point_y_, point_z_, normal_x_, normal_y_, normal_z_;

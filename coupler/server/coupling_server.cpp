@@ -41,6 +41,8 @@ CouplingServer::CouplingServer(cases::Case c, ServerOptions options)
   contact_params_.penalty_scale = k.penalty_scale();
   contact_params_.damping_ratio = k.damping_ratio();
   contact_params_.solid_damping_ratio = k.solid_damping_ratio();
+  contact_params_.fluid_particle_mass = k.stiffness_mass() == cases::Contact::PARTICLE_MASS;
+  contact_params_.solid_particle_mass = k.solid_stiffness_mass() == cases::Contact::PARTICLE_MASS;
   contact_params_.spread_reaction = k.spread_reaction();
   contact_params_.friction = k.friction();
   support_enabled_ = k.surface_support();

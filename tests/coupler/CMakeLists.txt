@@ -5,7 +5,8 @@ add_executable(coupler_tests
   test_penalty_spring.cpp
   test_face_hash.cpp
   test_surface_support.cpp
-  test_reaction_patch.cpp)
+  test_reaction_patch.cpp
+  test_stiffness_mass.cpp)
 target_link_libraries(coupler_tests PRIVATE coupler_contact GTest::gtest_main)
 gtest_discover_tests(coupler_tests)
 
