@@ -22,12 +22,14 @@ stands, then every resolution setting at its finest at once):
   cells x 1.5        every fem.mesh axis's cell count (the grading kept)
   window x 2, / 2    coupling.window.scale
   CFL 0.1, 0.3       sph.numerics.cfl (the cases use 0.2)
+  penalty scale 1    coupling.contact.penalty_scale (the cases use 0.1)
   mixed time integration, ballistic skip    the skipping switches on
   finest             finer spacing, cells x 1.5, CFL 0.1, window / 2
 
 The quantities (the finest run is the reference):
-  awjm_coarse_100MPa  depth of penetration, eroded volume, plastic work, the
-                      impulse on the target
+  awjm_coarse_100MPa  depth of penetration on the axis and mean depth under
+                      the jet, eroded volume, plastic work, the impulse on
+                      the target
   jet_on_plate        the steady normal force (as JetOnPlate takes it) and
                       the impulse on the plate
 and for both the coupled energy residual (per cent of the jet's kinetic
@@ -117,6 +119,10 @@ def cfl(text, value):
     return sub_once(text, r"(numerics \{[^}\n]*\bcfl:\s*)[-0-9.eE+]+", rf"\g<1>{value:g}", "sph.numerics cfl")
 
 
+def penalty(text, value):
+    return sub_once(text, r"(\bpenalty_scale:\s*)[-0-9.eE+]+", rf"\g<1>{value:g}", "coupling.contact penalty_scale")
+
+
 def in_numerics(text, block):
     return sub_once(text, r"(^\s*numerics \{[^\n]*?)\s*\}\s*$", rf"\g<1> {block} }}", "sph.numerics line")
 
@@ -144,6 +150,7 @@ SETTINGS = (
     ("window_half", "window / 2", lambda t, c: window_scale(t, 0.5)),
     ("cfl_0.1", "CFL 0.1", lambda t, c: cfl(t, 0.1)),
     ("cfl_0.3", "CFL 0.3", lambda t, c: cfl(t, 0.3)),
+    ("penalty_1", "penalty scale 1", lambda t, c: penalty(t, 1)),
     ("mixed", "mixed time integration 8", lambda t, c: in_fem(t, "mixed_time_integration { max_ratio: 8 }")),
     ("ballistic", "ballistic skip 1 m/s",
      lambda t, c: in_numerics(t, "ballistic_skip { velocity_tolerance: 1 }")),
@@ -188,6 +195,7 @@ def quantities(case, run_dir, text):
     else:
         fem = read_json(os.path.join(run_dir, "fem_solver_summary.json"))["results"]
         q["depth_mm"] = 1e3 * fem["penetration_depth"]
+        q["mean_depth_mm"] = 1e3 * fem["mean_depth"]
         q["eroded_volume_mm3"] = 1e9 * fem["eroded_volume"]
         q["plastic_work_mJ"] = 1e3 * fem["plastic_work"]
     lost = balance["jet_kinetic_energy_lost"]

@@ -30,7 +30,8 @@ particle through, force within 5 %), "clear stop" (refused with exit 2 and a
 file:line, or stopped with exit 1 and a reason), or "SILENTLY WRONG" (exit 0
 with any of those checks failed). --docs also writes the table into
 docs/stability.md between its two "stability-matrix" marker lines and the CSV
-to docs/stability.csv.
+to docs/stability.csv; with --only or --case the rows not run keep their
+documented lines (a new row goes at the end).
 
 Exit code: 0 every row is correct or a clear stop, 1 a row is silently wrong,
 2 a bad argument.
@@ -148,6 +149,8 @@ def awjm_rows():
     grains("SPH CFL", "0.5", [(r"cfl: 0\.2", "cfl: 0.5")])
     grains("solid damping ratio", "1", [(r"penalty_scale: 0\.1", "penalty_scale: 0.1 solid_damping_ratio: 1")])
     grains("spread reaction", "off", [(r"penalty_scale: 0\.1", "penalty_scale: 0.1 spread_reaction: false")])
+    grains("stiffness mass", "the face nodes'", [
+        (r" stiffness_mass: PARTICLE_MASS solid_stiffness_mass: PARTICLE_MASS", "")])
     # The case's low-dissipation jet against the viscous one it replaced, and
     # without the surface support that its alpha needs (refused).
     grains("artificial viscosity", "alpha 1, beta 2", [
@@ -308,14 +311,22 @@ def main():
         results.append(r)
         print(f"{case_name:20s} {axis:22s} {label:20s} {r['outcome']:18s} {r['verdict']}  ({r['wall_s']} s)",
               flush=True)
-    table = markdown(results)
     with open(os.path.join(args.out, "stability.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
         w.writeheader()
         w.writerows(results)
     with open(os.path.join(args.out, "stability.md"), "w") as f:
-        f.write(table)
+        f.write(markdown(results))
     if args.docs:
+        # With --only or --case, the rows not run keep their line of
+        # docs/stability.csv, in the matrix's order.
+        documented = results
+        if args.only or args.case:
+            key = lambda r: (r["case"], r["axis"], r["value"])
+            fresh = {key(r): r for r in results}
+            with open(os.path.join(ROOT, "docs", "stability.csv")) as f:
+                documented = [fresh.pop(key(r), r) for r in csv.DictReader(f)] + list(fresh.values())
+        table = markdown(documented)
         doc = os.path.join(ROOT, "docs", "stability.md")
         with open(doc) as f:
             text = f.read()
@@ -329,7 +340,7 @@ def main():
         with open(os.path.join(ROOT, "docs", "stability.csv"), "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
             w.writeheader()
-            w.writerows(results)
+            w.writerows(documented)
     wrong = [r for r in results if r["verdict"].startswith("SILENTLY")]
     print(f"stability_matrix: {len(results)} runs, {len(wrong)} silently wrong; table in {args.out}/stability.md")
     return 1 if wrong else 0

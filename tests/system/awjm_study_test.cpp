@@ -18,8 +18,9 @@
 //   equal and opposite forces);
 // - the 100 MPa run takes under 2 minutes and erodes target material;
 // - the cut deepens with pressure (the paper's Fig. 6): the eroded volume and
-//   the largest depth of penetration of the run increase from 100 to 200 to
-//   350 MPa. The final depth on the axis is printed, not compared: it moves
+//   the largest depth of penetration of the run and the mean depth under the
+//   jet (over the 1.02 mm footprint) increase from 100 to 200 to 350 MPa.
+//   The final depth on the axis is printed, not compared: it moves
 //   in whole eroded layers of the 0.055 mm cells there, and at 100 and
 //   200 MPa it can end in the same layer while the crater widens.
 #include <gtest/gtest.h>
@@ -119,19 +120,23 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   EXPECT_LT(std::sqrt(difference / size), kMomentumTolerance);
 
   // The cut against pressure.
-  std::vector<double> depth, deepest, volume;
+  std::vector<double> depth, deepest, mean, volume;
   for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350"}) {
     const std::string dir = out + "/runs/" + run;
     depth.push_back(result(dir, "fem_solver_summary.json", "penetration_depth"));
     deepest.push_back(result(dir, "fem_solver_summary.json", "penetration_depth_max"));
+    mean.push_back(result(dir, "fem_solver_summary.json", "mean_depth"));
     volume.push_back(result(dir, "fem_solver_summary.json", "eroded_volume"));
   }
   for (int k = 0; k < 3; ++k)
-    std::printf("%s MPa: depth %.4g mm, largest depth %.4g mm, eroded volume %.4g mm^3\n",
-                k == 0 ? "100" : k == 1 ? "200" : "350", 1e3 * depth[k], 1e3 * deepest[k], 1e9 * volume[k]);
+    std::printf("%s MPa: depth %.4g mm, largest depth %.4g mm, mean depth under the jet %.4g mm, eroded volume "
+                "%.4g mm^3\n",
+                k == 0 ? "100" : k == 1 ? "200" : "350", 1e3 * depth[k], 1e3 * deepest[k], 1e3 * mean[k],
+                1e9 * volume[k]);
   EXPECT_GT(depth[0], 0);
   for (int k = 1; k < 3; ++k) {
     EXPECT_GT(deepest[k], deepest[k - 1]) << k;
+    EXPECT_GT(mean[k], mean[k - 1]) << k;
     EXPECT_GT(volume[k], volume[k - 1]) << k;
   }
 }

@@ -15,7 +15,7 @@ namespace {
 // case, two cases) and has the coupler's checker accept it; a setting that
 // no longer finds its line, changes nothing, or makes a refused case fails.
 TEST(RunTimeVsError, EverySettingMakesACaseTheCheckerAcceptsAndThatDiffersFromTheCase) {
-  constexpr int kSettings = 2 * 11;
+  constexpr int kSettings = 2 * 12;
   const std::string out = fresh_out_dir("run_time_vs_error_check");
   const Result r = run("/usr/bin/python3 " + source_path("scripts/run_time_vs_error.py") + " --check --out " + out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
