@@ -96,45 +96,51 @@ std::vector<double> crater_profile(const Nodes& nodes, const std::vector<std::ar
   return depth;
 }
 
-double crater_volume(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
-                     const PenetrationProbe& probe, double through_depth) {
+namespace {
+
+// The sum of max(depth, 0) over the centres of the kCraterCells^2 cells of
+// the square of half side `half` about the entry, and how many centres were
+// taken: all of them, or (`disc`) those within `half` of the entry.
+struct PositiveDepthSum {
+  double sum = 0.0;
+  long cells = 0;
+};
+
+PositiveDepthSum positive_depth_sum(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
+                                    const PenetrationProbe& probe, double through_depth, double half, bool disc) {
   const int cells = kCraterCells;
-  const double cell = 2.0 * probe.half_width / cells;
+  const double cell = 2.0 * half / cells;
   const Vec along = probe.direction.cross(probe.across);
   double sum = 0.0;
-#pragma omp parallel for reduction(+ : sum) schedule(dynamic, 1)
+  long taken = 0;
+#pragma omp parallel for reduction(+ : sum, taken) schedule(dynamic, 1)
   for (int i = 0; i < cells; ++i) {
-    const double u = -probe.half_width + (i + 0.5) * cell;
+    const double u = -half + (i + 0.5) * cell;
     for (int j = 0; j < cells; ++j) {
-      const double v = -probe.half_width + (j + 0.5) * cell;
+      const double v = -half + (j + 0.5) * cell;
+      if (disc && u * u + v * v > half * half) continue;
       const Vec entry = probe.entry + u * probe.across + v * along;
       sum += std::max(depth_along_line(nodes, exterior_faces, entry, probe.direction, through_depth), 0.0);
+      ++taken;
     }
   }
-  return sum * cell * cell;
+  return {sum, taken};
+}
+
+}  // namespace
+
+double crater_volume(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
+                     const PenetrationProbe& probe, double through_depth) {
+  const double cell = 2.0 * probe.half_width / kCraterCells;
+  return positive_depth_sum(nodes, exterior_faces, probe, through_depth, probe.half_width, false).sum * cell * cell;
 }
 
 double mean_footprint_depth(const Nodes& nodes, const std::vector<std::array<int, 4>>& exterior_faces,
                             const PenetrationProbe& probe, double through_depth) {
-  const double radius = probe.footprint_radius;
-  if (!(radius > 0.0)) return 0.0;
-  const int cells = kCraterCells;
-  const double cell = 2.0 * radius / cells;
-  const Vec along = probe.direction.cross(probe.across);
-  double sum = 0.0;
-  long inside = 0;
-#pragma omp parallel for reduction(+ : sum, inside) schedule(dynamic, 1)
-  for (int i = 0; i < cells; ++i) {
-    const double u = -radius + (i + 0.5) * cell;
-    for (int j = 0; j < cells; ++j) {
-      const double v = -radius + (j + 0.5) * cell;
-      if (u * u + v * v > radius * radius) continue;
-      const Vec entry = probe.entry + u * probe.across + v * along;
-      sum += std::max(depth_along_line(nodes, exterior_faces, entry, probe.direction, through_depth), 0.0);
-      ++inside;
-    }
-  }
-  return inside > 0 ? sum / static_cast<double>(inside) : 0.0;
+  if (!(probe.footprint_radius > 0.0)) return 0.0;
+  const PositiveDepthSum d =
+      positive_depth_sum(nodes, exterior_faces, probe, through_depth, probe.footprint_radius, true);
+  return d.cells > 0 ? d.sum / static_cast<double>(d.cells) : 0.0;
 }
 
 }  // namespace awj::fem

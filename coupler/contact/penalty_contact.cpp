@@ -27,6 +27,23 @@ void predict_mid_window(const Interface& from, double window, Interface& to) {
   }
 }
 
+// sqrt(1 + zeta^2) - zeta: damping lowers a spring's explicit stability
+// limit by this factor (LS-DYNA Theory Manual, time step control).
+double damped_factor(double zeta) { return std::sqrt(1.0 + zeta * zeta) - zeta; }
+
+// The reduced mass of a particle and the surface mass that takes its load.
+double reduced(double particle_mass, double surface_mass) {
+  return particle_mass * surface_mass / (particle_mass + surface_mass);
+}
+
+// The longest next window for a pair (find_and_resolve_contacts): the
+// damped stability limit damped sqrt(mu/k_t), and half the time the particle
+// needs to close the gap left to it where it is closing (0: it is not).
+double pair_window(double damped, double reduced_mass, double tangent, double closing_time) {
+  const double stable = damped * std::sqrt(reduced_mass / tangent);
+  return closing_time > 0.0 ? std::min(stable, closing_time) : stable;
+}
+
 }  // namespace
 
 ArrivalTimes arrival_times(const ParticleInterface& particles, double lightest_node_mass, double surface_speed) {
@@ -91,11 +108,9 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
                                                double reference) {
   const std::int64_t count = static_cast<std::int64_t>(particles.size());
   const double inverse_window = 1.0 / window, inverse_reference = 1.0 / reference;
-  // Damping lowers a spring's explicit stability limit by sqrt(1 + zeta^2) -
-  // zeta (LS-DYNA Theory Manual, time step control): the windows follow.
+  // The windows follow the damped stability limit (damped_factor).
   const double fluid_zeta = parameters.damping_ratio, solid_zeta = parameters.solid_damping_ratio;
-  const double fluid_damped = std::sqrt(1.0 + fluid_zeta * fluid_zeta) - fluid_zeta;
-  const double solid_damped = std::sqrt(1.0 + solid_zeta * solid_zeta) - solid_zeta;
+  const double fluid_damped = damped_factor(fluid_zeta), solid_damped = damped_factor(solid_zeta);
   const bool track = !particles.id.empty();
   const bool any_solid = !particles.solid.empty();
 
@@ -135,7 +150,7 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     // With the particle's, the reduced mass of the pair, mu = m_p m_s /
     // (m_p + m_s): the spring's frequency is sqrt(k/mu).
     const double face_mass = 1.0 / mobility;
-    const double reduced_mass = particles.mass[i] * face_mass / (particles.mass[i] + face_mass);
+    const double reduced_mass = reduced(particles.mass[i], face_mass);
 
     const Eigen::Vector3d& n = selected.normal;
     const Eigen::Vector3d relative_velocity = Eigen::Vector3d(particles.vx[i], particles.vy[i], particles.vz[i]) -
@@ -216,8 +231,7 @@ void PenaltyContact::find_and_resolve_contacts(const ParticleInterface& particle
     // must not be longer.
     double closing_time = 0.0;
     if (approach_speed > 0.0) closing_time = 0.5 * std::max(barrier + gap, 0.01 * barrier) / approach_speed;
-    const double pair_time = damped * std::sqrt(reduced_mass / spring.tangent);
-    stiffness_time_[i] = closing_time > 0.0 ? std::min(pair_time, closing_time) : pair_time;
+    stiffness_time_[i] = pair_window(damped, reduced_mass, spring.tangent, closing_time);
     tangent_[i] = spring.tangent;
     closing_time_[i] = closing_time;
 
@@ -283,7 +297,8 @@ void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const
     const int face = result_.particle_face[i];
     if (face < 0) continue;
     const Eigen::Vector3d force(result_.particle_fx[i], result_.particle_fy[i], result_.particle_fz[i]);
-    const bool fluid = fluid_patch && (particles.solid.empty() || !particles.solid[i]);
+    const bool solid = !particles.solid.empty() && particles.solid[i];
+    const bool fluid = fluid_patch && !solid;
     if (!spread || !patch_.spread(fluid ? fluid_patch_hash_ : hash_, surface, face, {point_x_[i], point_y_[i], point_z_[i]},
                                   {normal_x_[i], normal_y_[i], normal_z_[i]},
                                   fluid ? parameters.fluid_patch_radius
@@ -297,8 +312,9 @@ void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const
         result_.node_fy[nodes[a]] -= shape[a] * force.y();
         result_.node_fz[nodes[a]] -= shape[a] * force.z();
       }
-    } else if (parameters.solid_particle_mass && !fluid && !particles.solid.empty() && particles.solid[i])
+    } else if (parameters.solid_particle_mass && solid) {
       bound_by_patch(i, particles.mass[i], surface, parameters.solid_damping_ratio);
+    }
     result_.normal_force_sum += normal_force_[i];
     result_.penalty_energy += energy_[i];
     ++result_.active_pairs;
@@ -324,10 +340,8 @@ void PenaltyContact::bound_by_patch(std::size_t i, double particle_mass, const S
   const auto& shares = patch_.shares();
   for (std::size_t k = 0; k < nodes.size(); ++k) mobility += shares[k] * shares[k] / surface.mass[nodes[k]];
   assert(mobility > 0.0 && tangent_[i] > 0.0);
-  const double patch_mass = 1.0 / mobility;
-  const double reduced_mass = particle_mass * patch_mass / (particle_mass + patch_mass);
-  const double pair_time = (std::sqrt(1.0 + zeta * zeta) - zeta) * std::sqrt(reduced_mass / tangent_[i]);
-  stiffness_time_[i] = closing_time_[i] > 0.0 ? std::min(pair_time, closing_time_[i]) : pair_time;
+  stiffness_time_[i] = pair_window(damped_factor(zeta), reduced(particle_mass, 1.0 / mobility), tangent_[i],
+                                   closing_time_[i]);
 }
 
 void PenaltyContact::count_particles_behind(const ParticleInterface& particles) {
