@@ -3,7 +3,7 @@
 add_executable(system_tests
   bad_input_test.cpp jet_on_plate_test.cpp momentum_test.cpp water_hammer_test.cpp
   bar_on_wall_test.cpp lost_participant_test.cpp handshake_test.cpp sph_validation_test.cpp awjm_study_test.cpp
-  stability_test.cpp extreme_values_test.cpp
+  stability_test.cpp extreme_values_test.cpp erosion_convergence_test.cpp
   python_rigid_plate_test.cpp python_sphere_stream_test.cpp python_command_line_test.cpp python_participant.cpp
   multi_host_test.cpp link_cut_test.cpp three_host_run.cpp host_process.cpp isolated_hosts.cpp study_scripts_test.cpp
   run_support.cpp)
