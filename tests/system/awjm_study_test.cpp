@@ -1,7 +1,10 @@
 // The paper's study (Wang et al. 2010, sect. 4) at coarse resolution: the
-// sweep command runs the pressure series 100, 200, 350 MPa and two traverse
-// rates on cases/awjm_coarse_*.textproto through run_coupled.sh, and writes
-// its table and plots. One sweep serves every check, so this is one test.
+// sweep command runs the pressure series 100, 200, 350 MPa and the traverse
+// family at 400 mm/min on cases/awjm_coarse_*.textproto through
+// run_coupled.sh, and writes its table and plots. One sweep serves every
+// check, so this is one test. (One traverse rate: in 30 us the jet moves
+// 0.2 um at 400 mm/min, so a second rate would add a run that says nothing
+// new about the traverse, and the suite's time.)
 // References and tolerances (the acceptance bounds):
 // - the coupled energy balance of every run closes within 1 % of the jet's
 //   kinetic energy lost (coupler/coupling/energy_balance.hpp), and the
@@ -60,7 +63,7 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   const Result r = run("/usr/bin/python3 " + source_path("scripts/awjm_sweep.py") +
                        " --pressure-case " + source_path("cases/awjm_coarse_100MPa.textproto") +
                        " --traverse-case " + source_path("cases/awjm_coarse_traverse.textproto") +
-                       " --pressures 100,200,350 --traverse-rates 23,400 --out " + out);
+                       " --pressures 100,200,350 --traverse-rates 400 --out " + out);
   std::printf("%s\n", r.output.c_str());
   ASSERT_EQ(r.exit_code, 0) << r.output;
 
@@ -71,7 +74,7 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   EXPECT_NE(header.find("depth_mm"), std::string::npos) << header;
   int rows = 0;
   while (std::getline(table, row)) rows += !row.empty();
-  EXPECT_EQ(rows, 5);
+  EXPECT_EQ(rows, 4);
   for (const char* png : {"depth_vs_pressure", "depth_vs_traverse", "jet_velocity_vs_pressure", "depth_vs_time",
                           "contact_force_vs_time", "energy_balance_vs_time", "crater_profiles", "abrasive_impacts"})
     EXPECT_TRUE(is_png(out + "/" + png + ".png")) << png;
@@ -89,7 +92,7 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   EXPECT_GE(eroded, 1);
   ASSERT_GT(lost, 0);
   EXPECT_GT(contact / lost, -kContactEnergyTolerance);
-  for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350", "awjm_u23", "awjm_u400"}) {
+  for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350", "awjm_u400"}) {
     const std::string dir = out + "/runs/" + run;
     const double run_residual = result(dir, "coupler_summary.json", "residual");
     const double run_lost = result(dir, "coupler_summary.json", "jet_kinetic_energy_lost");
