@@ -17,21 +17,31 @@ constexpr std::int64_t kMaxCellsPerAxis = std::int64_t{1} << 20;
 
 Eigen::Vector3d corner(const SurfaceInterface& s, int node) { return {s.x[node], s.y[node], s.z[node]}; }
 
-}  // namespace
-
-Eigen::Vector3d FaceHash::face_normal_spread(const SurfaceInterface& surface, std::size_t f) {
+// The unit normal at the face's centre, from its diagonals, and the largest
+// chord |n_a - n0| of the corners' unit normals (from their two edges). The
+// bilinear face's normal x_,xi x x_,eta is affine in (xi, eta), so it is a
+// convex combination of the corners' normals; a cone of half-angle up to
+// 90 degrees about n0 is convex, so the corners' largest turn bounds the
+// turn anywhere on the face.
+double centre_normal_and_turn(const SurfaceInterface& surface, std::size_t f, Eigen::Vector3d& n0) {
   const auto& q = surface.faces[f];
   const Eigen::Vector3d c[4] = {corner(surface, q[0]), corner(surface, q[1]), corner(surface, q[2]),
                                 corner(surface, q[3])};
-  const Eigen::Vector3d n0 = (c[2] - c[0]).cross(c[3] - c[1]).normalized();
-  // The normal at each corner, from its two edges; their largest deviation from
-  // the centre normal bounds how far the normal turns over the face.
+  n0 = (c[2] - c[0]).cross(c[3] - c[1]).normalized();
   double turn = 0.0;
   for (int a = 0; a < 4; ++a) {
     const Eigen::Vector3d n = (c[(a + 1) % 4] - c[a]).cross(c[(a + 3) % 4] - c[a]);
     const double length = n.norm();
     turn = std::max(turn, length > 0.0 ? (n / length - n0).norm() : 2.0);
   }
+  return turn;
+}
+
+}  // namespace
+
+Eigen::Vector3d FaceHash::face_normal_spread(const SurfaceInterface& surface, std::size_t f) {
+  Eigen::Vector3d n0;
+  const double turn = centre_normal_and_turn(surface, f, n0);
   return (n0.cwiseAbs().array() + turn).min(1.0).matrix();
 }
 
@@ -43,7 +53,9 @@ double FaceHash::inflation(double face_extent, double max_particle_radius) {
 
 void FaceHash::build(const SurfaceInterface& surface, double max_particle_radius) {
   const std::size_t face_count = surface.face_count();
-  for (auto* v : {&box_min_x_, &box_min_y_, &box_min_z_, &box_max_x_, &box_max_y_, &box_max_z_, &face_extent_})
+  for (auto* v : {&box_min_x_, &box_min_y_, &box_min_z_, &box_max_x_, &box_max_y_, &box_max_z_, &own_min_x_,
+                  &own_min_y_, &own_min_z_, &own_max_x_, &own_max_y_, &own_max_z_, &normal_x_, &normal_y_,
+                  &normal_z_, &normal_turn_, &face_extent_})
     v->resize(face_count);
   entries_.clear();
   cell_keys_.clear();
@@ -61,13 +73,19 @@ void FaceHash::build(const SurfaceInterface& surface, double max_particle_radius
       hi = hi.cwiseMax(x);
     }
     const double extent = (hi - lo).maxCoeff();
+    own_min_x_[f] = lo.x(), own_min_y_[f] = lo.y(), own_min_z_[f] = lo.z();
+    own_max_x_[f] = hi.x(), own_max_y_[f] = hi.y(), own_max_z_[f] = hi.z();
     // Accepted contacts lie within `depth` of the face along its normal over
     // its footprint (pad each axis by the depth times that axis's share of
     // the normal, widened by how much the normal turns across a warped face),
     // or within a particle radius of its edges and corners (pad every axis
     // by the largest radius).
     const double depth = inflation(extent, max_particle_radius);
-    const Eigen::Vector3d pad = (depth * face_normal_spread(surface, f)).cwiseMax(max_particle_radius) +
+    Eigen::Vector3d n0;
+    const double turn = centre_normal_and_turn(surface, f, n0);
+    normal_x_[f] = n0.x(), normal_y_[f] = n0.y(), normal_z_[f] = n0.z(), normal_turn_[f] = turn;
+    const Eigen::Vector3d spread = (n0.cwiseAbs().array() + turn).min(1.0).matrix();
+    const Eigen::Vector3d pad = (depth * spread).cwiseMax(max_particle_radius) +
                                 Eigen::Vector3d::Constant(1e-3 * extent);
     lo -= pad;
     hi += pad;
@@ -168,6 +186,13 @@ std::span<const int> FaceHash::candidates(const Eigen::Vector3d& p) const {
 bool FaceHash::inflated_box_contains(int face, const Eigen::Vector3d& p) const {
   return p.x() >= box_min_x_[face] && p.x() <= box_max_x_[face] && p.y() >= box_min_y_[face] &&
          p.y() <= box_max_y_[face] && p.z() >= box_min_z_[face] && p.z() <= box_max_z_[face];
+}
+
+double FaceHash::lower_distance(int face, const Eigen::Vector3d& p) const {
+  const double dx = std::max({own_min_x_[face] - p.x(), 0.0, p.x() - own_max_x_[face]});
+  const double dy = std::max({own_min_y_[face] - p.y(), 0.0, p.y() - own_max_y_[face]});
+  const double dz = std::max({own_min_z_[face] - p.z(), 0.0, p.z() - own_max_z_[face]});
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 }  // namespace awj::coupler

@@ -26,6 +26,10 @@ class FaceHash {
 
   // Cheap rejection before the closest-point projection.
   bool inflated_box_contains(int face, const Eigen::Vector3d& p) const;
+  // Distance from p to the face's own bounding box (its corners', not
+  // inflated): no point of the face is nearer, so a face whose bound exceeds
+  // the best distance found so far need not be projected.
+  double lower_distance(int face, const Eigen::Vector3d& p) const;
 
   double face_extent(int face) const { return face_extent_[face]; }
   double cell_size() const { return cell_size_; }
@@ -37,6 +41,10 @@ class FaceHash {
   static double inflation(double face_extent, double max_particle_radius);
   // Per axis, the largest |n_axis| the face's unit normal takes anywhere on it (<= 1).
   static Eigen::Vector3d face_normal_spread(const SurfaceInterface& surface, std::size_t face);
+  // The face's unit normal at its centre, and a bound on how far (as a
+  // chord, |n - n_centre|) its unit normal turns from it anywhere on it.
+  Eigen::Vector3d centre_normal(int face) const { return {normal_x_[face], normal_y_[face], normal_z_[face]}; }
+  double normal_turn(int face) const { return normal_turn_[face]; }
 
  private:
   struct CellEntry {
@@ -52,9 +60,12 @@ class FaceHash {
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   std::int64_t dims_[3] = {0, 0, 0};
 
-  // Inflated bounding box and extent per face (structure of arrays).
+  // Inflated bounding box, own bounding box and extent per face (structure of arrays).
   std::vector<double> box_min_x_, box_min_y_, box_min_z_;
   std::vector<double> box_max_x_, box_max_y_, box_max_z_;
+  std::vector<double> own_min_x_, own_min_y_, own_min_z_;
+  std::vector<double> own_max_x_, own_max_y_, own_max_z_;
+  std::vector<double> normal_x_, normal_y_, normal_z_, normal_turn_;
   std::vector<double> face_extent_;
 
   std::vector<CellEntry> entries_, scratch_;  // (cell, face) pairs, sorted by cell

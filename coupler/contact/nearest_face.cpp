@@ -3,21 +3,29 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace awj::coupler {
 
-SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
-                         double radius) {
+namespace {
+
+// The running choice over the faces visited: the nearest face, the least deep
+// face p is behind (within its depth) and the nearest front point within
+// the radius, each with ties to the lower face index.
+struct FaceChoice {
   SelectedFace behind, front;
-  behind.distance = -std::numeric_limits<double>::infinity();
-  front.distance = std::numeric_limits<double>::infinity();
   int nearest_face = -1;
   double nearest = std::numeric_limits<double>::infinity();
   bool nearest_inside = false;
-  for (const int face : hash.candidates(p)) {
-    if (!hash.inflated_box_contains(face, p)) continue;
+
+  FaceChoice() {
+    behind.distance = -std::numeric_limits<double>::infinity();
+    front.distance = std::numeric_limits<double>::infinity();
+  }
+
+  void visit(const FaceHash& hash, const SurfaceInterface& surface, int face, const Eigen::Vector3d& p, double radius) {
     const QuadProjection projection = project_onto_bilinear_quad(face_corners(surface, face), p);
-    if (projection.normal.squaredNorm() == 0.0) continue;  // degenerate face
+    if (projection.normal.squaredNorm() == 0.0) return;  // degenerate face
     const double d = projection.signed_distance;
     const Eigen::Vector3d offset = p - projection.point;
     const double distance_to_face = unsigned_distance(projection, p);
@@ -30,21 +38,77 @@ SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, 
       const double max_depth = std::max(radius, 0.5 * hash.face_extent(face));
       if (d >= -max_depth && (d > behind.distance || (d == behind.distance && face < behind.face)))
         behind = {face, projection, d, projection.normal};
-      continue;
+      return;
     }
-    if (d < 0.0) continue;  // beyond an edge, on the inner side of the face's plane
+    if (d < 0.0) return;  // beyond an edge, on the inner side of the face's plane
     const double distance = projection.inside ? d : offset.norm();
-    if (distance > radius) continue;
+    if (distance > radius) return;
     if (distance < front.distance || (distance == front.distance && face < front.face)) {
       const Eigen::Vector3d normal = projection.inside || distance == 0.0 ? projection.normal : Eigen::Vector3d(offset / distance);
       front = {face, projection, distance, normal};
     }
   }
-  const bool inside = nearest_face >= 0 && nearest_inside;
-  SelectedFace selected = inside && behind.face >= 0 ? behind : front;
-  selected.nearest_face = nearest_face;
-  selected.inside_depth = inside ? nearest : 0.0;
-  return selected;
+
+  SelectedFace result() const {
+    const bool inside = nearest_face >= 0 && nearest_inside;
+    SelectedFace selected = inside && behind.face >= 0 ? behind : front;
+    selected.nearest_face = nearest_face;
+    selected.inside_depth = inside ? nearest : 0.0;
+    return selected;
+  }
+};
+
+struct Candidate {
+  double lower;  // FaceHash::lower_distance
+  int face;
+};
+
+}  // namespace
+
+SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
+                         double radius) {
+  // One buffer per thread, reused: no allocation per particle once grown.
+  thread_local std::vector<Candidate> near;
+  near.clear();
+  std::size_t first = 0;
+  for (const int face : hash.candidates(p)) {
+    if (!hash.inflated_box_contains(face, p)) continue;
+    near.push_back({hash.lower_distance(face, p), face});
+    if (near.back().lower < near[first].lower) first = near.size() - 1;
+  }
+  if (near.empty()) return FaceChoice().result();
+  // A face no nearer than the nearest point found and, once one is, than the
+  // front point, can change neither (its distance is at least its lower
+  // bound). The margin covers a projection taken as inside up to
+  // kInsideTolerance beyond an edge, whose distance along the normal is a
+  // little shorter than to its point. The nearest box first, then the
+  // others that its projection leaves in, nearest first.
+  const double margin = 1e-3 * hash.cell_size();
+  FaceChoice choice;
+  auto bound = [&] { return choice.front.face >= 0 ? choice.front.distance : std::max(choice.nearest, radius); };
+  choice.visit(hash, surface, near[first].face, p, radius);
+  thread_local std::vector<Candidate> left;
+  left.clear();
+  const double after_first = bound() + margin;
+  for (std::size_t k = 0; k < near.size(); ++k)
+    if (k != first && near[k].lower <= after_first) left.push_back(near[k]);
+  std::sort(left.begin(), left.end(),
+            [](const Candidate& a, const Candidate& b) { return a.lower < b.lower || (a.lower == b.lower && a.face < b.face); });
+  for (const Candidate& c : left) {
+    if (c.lower > bound() + margin) break;
+    choice.visit(hash, surface, c.face, p, radius);
+  }
+  if (!(choice.nearest_face >= 0 && choice.nearest_inside)) return choice.result();
+  // Inside: the least deep face p is behind may be any within its depth.
+  return select_face_exhaustive(hash, surface, p, radius);
+}
+
+SelectedFace select_face_exhaustive(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
+                                    double radius) {
+  FaceChoice all;
+  for (const int face : hash.candidates(p))
+    if (hash.inflated_box_contains(face, p)) all.visit(hash, surface, face, p, radius);
+  return all.result();
 }
 
 }  // namespace awj::coupler

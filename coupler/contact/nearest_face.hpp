@@ -71,8 +71,16 @@ struct SelectedFace {
 // contact, and since a particle closes at most its radius in a window (the
 // approach limit), one that goes deeper is seen in that band on its way.
 // Ties go to the lower face index so the choice does not depend on candidate
-// order.
+// order. For speed the faces are visited nearest bounding box first and the
+// search stops where no further face can beat the nearest and the front
+// point found (FaceHash::lower_distance); only where the nearest point then
+// lies behind a face (p inside: the least deep face is wanted, which may lie
+// beyond) are all faces projected. The choice is the same as projecting all.
 SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
                          double radius);
+// The same choice with every face of p's cell projected: the reference the
+// bounded search must equal (tests/coupler/test_nearest_face.cpp).
+SelectedFace select_face_exhaustive(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
+                                    double radius);
 
 }  // namespace awj::coupler

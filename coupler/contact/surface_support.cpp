@@ -18,8 +18,14 @@ constexpr double kCreaseCosine = 0.8660254037844387;
 // cannot stand for the surface over p's kernel there.
 bool crease_within(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
                    const Eigen::Vector3d& normal, double reach) {
+  const double margin = 1e-3 * hash.cell_size();  // as select_face's
   for (const int face : hash.candidates(p)) {
     if (!hash.inflated_box_contains(face, p)) continue;
+    // Faces that cannot matter are not projected: one farther than the
+    // reach (its lower distance bound), or one whose normal cannot turn
+    // past the crease angle anywhere on it (n . N >= n0 . N - |n - n0|).
+    if (hash.lower_distance(face, p) > reach + margin) continue;
+    if (hash.centre_normal(face).dot(normal) - hash.normal_turn(face) > kCreaseCosine + 1e-12) continue;
     const QuadProjection q = project_onto_bilinear_quad(face_corners(surface, face), p);
     if (q.normal.squaredNorm() == 0.0) continue;  // degenerate face
     if (unsigned_distance(q, p) < reach && q.normal.dot(normal) < kCreaseCosine) return true;

@@ -6,7 +6,8 @@ add_executable(coupler_tests
   test_face_hash.cpp
   test_surface_support.cpp
   test_reaction_patch.cpp
-  test_stiffness_mass.cpp)
+  test_stiffness_mass.cpp
+  test_nearest_face.cpp)
 target_link_libraries(coupler_tests PRIVATE coupler_contact GTest::gtest_main)
 gtest_discover_tests(coupler_tests)
 
