@@ -199,6 +199,9 @@ class FluidDynamics {
   std::vector<double> slope_;  // per material
   std::vector<double> xsph_dvx_, xsph_dvy_, xsph_dvz_;
   std::vector<double> shift_x_, shift_y_, shift_z_;
+  // The shift's fluid fields in the grid's slot order (particle_shifting.cpp).
+  std::vector<double> shift_volume_, shift_h_;
+  std::vector<std::uint8_t> shift_grain_;
   std::vector<double> max_abs_mu_;
   std::vector<unsigned char> ballistic_;
   std::size_t ballistic_count_ = 0;

@@ -24,11 +24,13 @@
 //
 // Positions only: v, and so the momentum and kinetic energy, are untouched.
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "sph_solver/fluid_dynamics.hpp"
 #include "sph_solver/kernel.hpp"
 #include "sph_solver/near_list.hpp"
+#include "sph_solver/parallel.hpp"
 
 namespace awj::sph {
 
@@ -66,20 +68,51 @@ void FluidDynamics::compute_particle_shift_with(const Particles& particles, cons
   const double max_reach = support * h_fluid;
   const double wall_reach = with_walls ? support * std::max(h_fluid, walls->h_max) : 0.0;
   const bool planes_set = particles.surface_plane.size() == n;
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    if (material[i] == grain) continue;  // a grain is not fluid: it keeps its path
-    const double hi = h[i];
-    double c = mass[i] / rho[i] * KernelT::value(0.0, hi);
+  // The neighbours' fields in slot order, the particles taken in slot order
+  // and the candidates filtered by the rates' compacting distance test
+  // (near_list.hpp, eight at a time): the pair loop streams through memory
+  // the grid has sorted by cell. It was 40 % of the SPH solver's time on
+  // awjm_coarse_100MPa as a one-candidate-at-a-time loop in particle order;
+  // the sums are the same but for r^2, which the vector test may contract to
+  // fused multiply-adds (a round-off difference, the rates' own r^2).
+  assert(grid.size() == n && "every particle has a slot in the grid of x^n");
+  const std::uint32_t* sorted = grid.sorted_particles();
+  shift_volume_.resize(n);
+  shift_h_.resize(n);
+  shift_grain_.resize(n);
+#pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const std::uint32_t j = sorted[k];
+    shift_volume_[k] = mass[j] / rho[j];
+    shift_h_[k] = h[j];
+    shift_grain_[k] = material[j] == grain;
+  }
+  const double* slot_x = grid.sorted_x();
+  const double* slot_y = grid.sorted_y();
+  const double* slot_z = grid.sorted_z();
+  const double* volume = shift_volume_.data();
+  const double* hs = shift_h_.data();
+  const std::uint8_t* is_grain = shift_grain_.data();
+#pragma omp parallel
+  {
+  NearList list;
+#pragma omp for schedule(dynamic, 64)
+  for (std::ptrdiff_t aa = 0; aa < count; ++aa) {
+    const auto a = static_cast<std::uint32_t>(aa);  // slot of the particle
+    const std::size_t i = sorted[a];
+    if (is_grain[a]) continue;  // a grain is not fluid: it keeps its path
+    const double hi = hs[a];
+    double c = volume[a] * KernelT::value(0.0, hi);
     double gx = 0.0, gy = 0.0, gz = 0.0;
-    grid.for_each_within(i, max_reach, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-      if (material[j] == grain) return;
-      const double hij = 0.5 * (hi + h[j]);
+    // The candidates within the largest reach, compacted (near_list.hpp).
+    for_each_pair_near(grid, slot_x[a], slot_y[a], slot_z[a], max_reach, a, list,
+                       [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
+      if (is_grain[k]) return;
+      const double hij = 0.5 * (hi + hs[k]);
       const double reach = support * hij;
       if (r2 >= reach * reach) return;
       const double r = std::sqrt(r2);
-      const double vj = mass[j] / rho[j];
+      const double vj = volume[k];
       c += vj * KernelT::value(r, hij);
       const double f = vj * KernelT::gradient_factor(r, hij);
       gx += f * dx; gy += f * dy; gz += f * dz;
@@ -118,6 +151,7 @@ void FluidDynamics::compute_particle_shift_with(const Particles& particles, cons
     shift_x_[i] = scale * sx;
     shift_y_[i] = scale * sy;
     shift_z_[i] = scale * sz;
+  }
   }
 }
 
