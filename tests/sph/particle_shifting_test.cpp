@@ -122,12 +122,14 @@ TEST(ParticleShifting, NearTheFreeSurfaceOnlyTheTangentialPartIsKept) {
   ASSERT_GE(ref.c, FluidDynamics::kShiftFreeSurface);
   ASSERT_LT(ref.c, FluidDynamics::kShiftInterior);
   const Eigen::Vector3d n = ref.gradient.normalized();
-  Eigen::Vector3d expected = -diffusion(q, i) * ref.gradient;
-  expected -= expected.dot(n) * n;
+  const Eigen::Vector3d full = -diffusion(q, i) * ref.gradient;
+  const Eigen::Vector3d expected = full - full.dot(n) * n;
   const Eigen::Vector3d got = shift(q).of(i);
-  ASSERT_GT(expected.norm(), 0.0);
-  EXPECT_LT((got - expected).norm(), kRoundOff * expected.norm());
-  EXPECT_LT(std::abs(got.dot(n)), kRoundOff * got.norm());
+  // The shift along grad C has no part across it: what is left is round-off
+  // of the shift whose normal part was removed, so that is the scale.
+  ASSERT_GT(full.norm(), 0.0);
+  EXPECT_LT((got - expected).norm(), kRoundOff * full.norm());
+  EXPECT_LT(std::abs(got.dot(n)), kRoundOff * full.norm());
 }
 
 TEST(ParticleShifting, AParticleWithACoupledSurfacePlaneIsShiftedAlongThePlaneOnly) {
