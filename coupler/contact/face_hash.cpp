@@ -39,12 +39,6 @@ double centre_normal_and_turn(const SurfaceInterface& surface, std::size_t f, Ei
 
 }  // namespace
 
-Eigen::Vector3d FaceHash::face_normal_spread(const SurfaceInterface& surface, std::size_t f) {
-  Eigen::Vector3d n0;
-  const double turn = centre_normal_and_turn(surface, f, n0);
-  return (n0.cwiseAbs().array() + turn).min(1.0).matrix();
-}
-
 double FaceHash::inflation(double face_extent, double max_particle_radius) {
   // Deep enough to find a centre up to 2 r behind the face: the contact
   // counts a particle behind a face by more than its radius (PenaltyContact).
@@ -84,6 +78,7 @@ void FaceHash::build(const SurfaceInterface& surface, double max_particle_radius
     Eigen::Vector3d n0;
     const double turn = centre_normal_and_turn(surface, f, n0);
     normal_x_[f] = n0.x(), normal_y_[f] = n0.y(), normal_z_[f] = n0.z(), normal_turn_[f] = turn;
+    // Per axis, the largest |n_axis| the face's unit normal takes anywhere on it (<= 1).
     const Eigen::Vector3d spread = (n0.cwiseAbs().array() + turn).min(1.0).matrix();
     const Eigen::Vector3d pad = (depth * spread).cwiseMax(max_particle_radius) +
                                 Eigen::Vector3d::Constant(1e-3 * extent);

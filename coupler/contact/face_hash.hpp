@@ -39,8 +39,6 @@ class FaceHash {
   // deepest penetration the contact looks for, max(2 r, extent/2), plus room
   // for the parametric inside tolerance and round-off.
   static double inflation(double face_extent, double max_particle_radius);
-  // Per axis, the largest |n_axis| the face's unit normal takes anywhere on it (<= 1).
-  static Eigen::Vector3d face_normal_spread(const SurfaceInterface& surface, std::size_t face);
   // The face's unit normal at its centre, and a bound on how far (as a
   // chord, |n - n_centre|) its unit normal turns from it anywhere on it.
   Eigen::Vector3d centre_normal(int face) const { return {normal_x_[face], normal_y_[face], normal_z_[face]}; }

@@ -49,6 +49,11 @@ struct FaceChoice {
     }
   }
 
+  // No face whose lower distance bound exceeds this can change the nearest
+  // face or, once one is found, the front point (nor, before, a front point
+  // within the radius).
+  double bound(double radius) const { return front.face >= 0 ? front.distance : std::max(nearest, radius); }
+
   SelectedFace result() const {
     const bool inside = nearest_face >= 0 && nearest_inside;
     SelectedFace selected = inside && behind.face >= 0 ? behind : front;
@@ -70,37 +75,21 @@ SelectedFace select_face(const FaceHash& hash, const SurfaceInterface& surface, 
   // One buffer per thread, reused: no allocation per particle once grown.
   thread_local std::vector<Candidate> near;
   near.clear();
-  std::size_t first = 0;
-  for (const int face : hash.candidates(p)) {
-    if (!hash.inflated_box_contains(face, p)) continue;
-    near.push_back({hash.lower_distance(face, p), face});
-    if (near.back().lower < near[first].lower) first = near.size() - 1;
-  }
-  if (near.empty()) return FaceChoice().result();
-  // A face no nearer than the nearest point found and, once one is, than the
-  // front point, can change neither (its distance is at least its lower
-  // bound). The margin covers a projection taken as inside up to
-  // kInsideTolerance beyond an edge, whose distance along the normal is a
-  // little shorter than to its point. The nearest box first, then the
-  // others that its projection leaves in, nearest first.
-  const double margin = 1e-3 * hash.cell_size();
-  FaceChoice choice;
-  auto bound = [&] { return choice.front.face >= 0 ? choice.front.distance : std::max(choice.nearest, radius); };
-  choice.visit(hash, surface, near[first].face, p, radius);
-  thread_local std::vector<Candidate> left;
-  left.clear();
-  const double after_first = bound() + margin;
-  for (std::size_t k = 0; k < near.size(); ++k)
-    if (k != first && near[k].lower <= after_first) left.push_back(near[k]);
-  std::sort(left.begin(), left.end(),
+  for (const int face : hash.candidates(p))
+    if (hash.inflated_box_contains(face, p)) near.push_back({hash.lower_distance(face, p), face});
+  std::sort(near.begin(), near.end(),
             [](const Candidate& a, const Candidate& b) { return a.lower < b.lower || (a.lower == b.lower && a.face < b.face); });
-  for (const Candidate& c : left) {
-    if (c.lower > bound() + margin) break;
+  const double margin = lower_bound_margin(hash);
+  FaceChoice choice;
+  for (const Candidate& c : near) {
+    if (c.lower > choice.bound(radius) + margin) break;  // nor any after it
     choice.visit(hash, surface, c.face, p, radius);
   }
   if (!(choice.nearest_face >= 0 && choice.nearest_inside)) return choice.result();
   // Inside: the least deep face p is behind may be any within its depth.
-  return select_face_exhaustive(hash, surface, p, radius);
+  FaceChoice all;
+  for (const Candidate& c : near) all.visit(hash, surface, c.face, p, radius);
+  return all.result();
 }
 
 SelectedFace select_face_exhaustive(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,

@@ -28,6 +28,12 @@ inline double unsigned_distance(const QuadProjection& q, const Eigen::Vector3d& 
   return q.inside ? std::abs(q.signed_distance) : (p - q.point).norm();
 }
 
+// Room kept when a face is skipped by its lower distance bound
+// (FaceHash::lower_distance): a projection taken as inside up to
+// kInsideTolerance beyond the face's edge measures its distance along the
+// normal, a little shorter than to its point.
+inline double lower_bound_margin(const FaceHash& hash) { return 1e-3 * hash.cell_size(); }
+
 // The master segment a slave node is tested against: its projection, the
 // signed distance of the particle's centre from the surface there and the
 // contact normal; and whether the centre is inside the solid, and how deep.

@@ -18,7 +18,7 @@ constexpr double kCreaseCosine = 0.8660254037844387;
 // cannot stand for the surface over p's kernel there.
 bool crease_within(const FaceHash& hash, const SurfaceInterface& surface, const Eigen::Vector3d& p,
                    const Eigen::Vector3d& normal, double reach) {
-  const double margin = 1e-3 * hash.cell_size();  // as select_face's
+  const double margin = lower_bound_margin(hash);
   for (const int face : hash.candidates(p)) {
     if (!hash.inflated_box_contains(face, p)) continue;
     // Faces that cannot matter are not projected: one farther than the

@@ -52,12 +52,6 @@ bool is_png(const std::string& path) {
   return in.gcount() == 8 && std::string(head + 1, 3) == "PNG";
 }
 
-double result(const std::string& run, const std::string& file, const std::string& key) {
-  const auto v = json_numbers(run + "/" + file, key);
-  EXPECT_EQ(v.size(), 1u) << key << " in " << run << "/" << file;
-  return v.empty() ? NAN : v[0];
-}
-
 TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure) {
   const std::string out = fresh_out_dir("awjm_sweep");
   const Result r = run("/usr/bin/python3 " + source_path("scripts/awjm_sweep.py") +
@@ -81,11 +75,11 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
 
   // The 100 MPa run: time, erosion, energy, momentum.
   const std::string p100 = out + "/runs/awjm_p100";
-  const double wall = result(p100, "coupler_summary.json", "wall_seconds");
-  const double eroded = result(p100, "fem_solver_summary.json", "eroded_elements");
-  const double lost = result(p100, "coupler_summary.json", "jet_kinetic_energy_lost");
-  const double residual = result(p100, "coupler_summary.json", "residual");
-  const double contact = result(p100, "coupler_summary.json", "contact_energy");
+  const double wall = json_number(p100, "coupler_summary.json", "wall_seconds");
+  const double eroded = json_number(p100, "fem_solver_summary.json", "eroded_elements");
+  const double lost = json_number(p100, "coupler_summary.json", "jet_kinetic_energy_lost");
+  const double residual = json_number(p100, "coupler_summary.json", "residual");
+  const double contact = json_number(p100, "coupler_summary.json", "contact_energy");
   std::printf("100 MPa: wall %.1f s, %g elements eroded, jet kinetic energy lost %.4g J, residual %.3g J (%.2f %%), "
               "contact energy %.4g J\n", wall, eroded, lost, residual, 100 * residual / lost, contact);
   EXPECT_LT(wall, kWallSecondsLimit);
@@ -94,12 +88,12 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   EXPECT_GT(contact / lost, -kContactEnergyTolerance);
   for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350", "awjm_u400"}) {
     const std::string dir = out + "/runs/" + run;
-    const double run_residual = result(dir, "coupler_summary.json", "residual");
-    const double run_lost = result(dir, "coupler_summary.json", "jet_kinetic_energy_lost");
+    const double run_residual = json_number(dir, "coupler_summary.json", "residual");
+    const double run_lost = json_number(dir, "coupler_summary.json", "jet_kinetic_energy_lost");
     EXPECT_LT(std::abs(run_residual) / run_lost, kEnergyTolerance) << run;
   }
-  const double impacts = result(p100, "sph_solver_summary.json", "count");
-  const double impact_speed = result(p100, "sph_solver_summary.json", "mean_normal_speed_over_mixture_velocity");
+  const double impacts = json_number(p100, "sph_solver_summary.json", "count");
+  const double impact_speed = json_number(p100, "sph_solver_summary.json", "mean_normal_speed_over_mixture_velocity");
   std::printf("100 MPa: %g abrasive grains reached the target at a mean normal speed of %.3f of the mixture velocity\n",
               impacts, impact_speed);
   EXPECT_GE(impacts, 10);
@@ -126,10 +120,10 @@ TEST(AwjmStudy, CoarseSweepErodesClosesItsBalancesAndCutsDeeperAtHigherPressure)
   std::vector<double> depth, deepest, mean, volume;
   for (const char* run : {"awjm_p100", "awjm_p200", "awjm_p350"}) {
     const std::string dir = out + "/runs/" + run;
-    depth.push_back(result(dir, "fem_solver_summary.json", "penetration_depth"));
-    deepest.push_back(result(dir, "fem_solver_summary.json", "penetration_depth_max"));
-    mean.push_back(result(dir, "fem_solver_summary.json", "mean_depth"));
-    volume.push_back(result(dir, "fem_solver_summary.json", "eroded_volume"));
+    depth.push_back(json_number(dir, "fem_solver_summary.json", "penetration_depth"));
+    deepest.push_back(json_number(dir, "fem_solver_summary.json", "penetration_depth_max"));
+    mean.push_back(json_number(dir, "fem_solver_summary.json", "mean_depth"));
+    volume.push_back(json_number(dir, "fem_solver_summary.json", "eroded_volume"));
   }
   for (int k = 0; k < 3; ++k)
     std::printf("%s MPa: depth %.4g mm, largest depth %.4g mm, mean depth under the jet %.4g mm, eroded volume "

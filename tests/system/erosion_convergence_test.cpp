@@ -32,12 +32,6 @@ constexpr double kConvergenceTolerance = 0.10;
 constexpr double kEnergyTolerance = 0.01;
 constexpr int kMeshes = 3;
 
-double fem_result(const std::string& run, const std::string& key) {
-  const auto v = json_numbers(run + "/fem_solver_summary.json", key);
-  EXPECT_EQ(v.size(), 1u) << key << " in " << run;
-  return v.empty() ? NAN : v[0];
-}
-
 TEST(ErosionConvergence, At100MPaTheMeanDepthAndErodedVolumeOfTheTwoFinestOfThreeMeshesAgreeWithinTenPercent) {
   const std::string out = fresh_out_dir("erosion_convergence");
   const Result r = run("/usr/bin/python3 " + source_path("scripts/mesh_convergence.py") + " --case " +
@@ -48,14 +42,12 @@ TEST(ErosionConvergence, At100MPaTheMeanDepthAndErodedVolumeOfTheTwoFinestOfThre
   double mean[kMeshes], eroded[kMeshes];
   for (int k = 0; k < kMeshes; ++k) {
     const std::string run_dir = out + "/runs/awjm_mesh_study_m" + std::to_string(k);
-    mean[k] = fem_result(run_dir, "mean_depth");
-    eroded[k] = fem_result(run_dir, "eroded_volume");
-    const auto residual = json_numbers(run_dir + "/coupler_summary.json", "residual");
-    const auto lost = json_numbers(run_dir + "/coupler_summary.json", "jet_kinetic_energy_lost");
-    ASSERT_EQ(residual.size(), 1u) << run_dir;
-    ASSERT_EQ(lost.size(), 1u) << run_dir;
-    ASSERT_GT(lost[0], 0) << run_dir;
-    EXPECT_LT(std::abs(residual[0]) / lost[0], kEnergyTolerance) << run_dir;
+    mean[k] = json_number(run_dir, "fem_solver_summary.json", "mean_depth");
+    eroded[k] = json_number(run_dir, "fem_solver_summary.json", "eroded_volume");
+    const double residual = json_number(run_dir, "coupler_summary.json", "residual");
+    const double lost = json_number(run_dir, "coupler_summary.json", "jet_kinetic_energy_lost");
+    ASSERT_GT(lost, 0) << run_dir;
+    EXPECT_LT(std::abs(residual) / lost, kEnergyTolerance) << run_dir;
   }
   const int fine = kMeshes - 1, finer = kMeshes - 2;
   ASSERT_GT(mean[fine], 0);

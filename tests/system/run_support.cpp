@@ -1,9 +1,11 @@
 #include "run_support.hpp"
 
+#include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -76,6 +78,12 @@ std::vector<double> json_numbers(const std::string& path, const std::string& key
     out.push_back(std::stod(it->str()));
   }
   return out;
+}
+
+double json_number(const std::string& dir, const std::string& file, const std::string& key) {
+  const auto v = json_numbers(dir + "/" + file, key);
+  EXPECT_EQ(v.size(), 1u) << key << " in " << dir << "/" << file;
+  return v.empty() ? NAN : v[0];
 }
 
 Hdf5Files check_hdf5_files(const std::string& dir) {

@@ -24,6 +24,9 @@ Result run_coupled(const std::string& case_file, const std::string& out, int por
 std::map<std::string, std::vector<double>> read_csv(const std::string& path);
 /// A number or an array of numbers under "key" in a summary JSON file.
 std::vector<double> json_numbers(const std::string& path, const std::string& key);
+/// The one number under "key" in dir/file; a test failure (and NaN) when
+/// there is not exactly one.
+double json_number(const std::string& dir, const std::string& file, const std::string& key);
 std::string read_text(const std::string& path);
 
 /// One snapshot file of a SnapshotSeries: its time, the point coordinates
