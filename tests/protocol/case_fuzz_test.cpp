@@ -17,6 +17,8 @@
 #include <regex>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/text_format.h>
 
@@ -48,7 +50,10 @@ std::vector<SourceCase> source_cases() {
   // The optional blocks and fields no case in cases/ writes: the surface
   // support, the grains' contact damping, the Riemann SPH and Johnson-Cook
   // damage, so that their fields are mutated too.
-  const std::string path = (fs::temp_directory_path() / "awj_fuzz_optional_blocks.textproto").string();
+  // One file per process: ctest runs this suite's tests side by side, and
+  // each writes it (a shared name let one truncate it under the other's read).
+  const std::string path =
+      (fs::temp_directory_path() / ("awj_fuzz_optional_blocks_" + std::to_string(::getpid()) + ".textproto")).string();
   const std::string text = R"(title: "optional_blocks"
 end_time: 1e-7
 coupling {
