@@ -8,7 +8,8 @@ add_library(protocol_output STATIC
   xdmf_writer.cpp
   snapshot_series.cpp
   history_table.cpp
-  run_summary.cpp)
+  run_summary.cpp
+  checkpoint_archive.cpp)
 target_include_directories(protocol_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(protocol_output PUBLIC HDF5::HDF5)
 target_compile_features(protocol_output PUBLIC cxx_std_20)

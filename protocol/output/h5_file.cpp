@@ -5,25 +5,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "protocol/output/hdf5_quiet.hpp"
+
 namespace awj::protocol::output {
 namespace {
-
-// Turns HDF5's automatic error printing off for one scope and restores
-// whatever the application had set, so we do not change global behaviour.
-class QuietErrors {
- public:
-  QuietErrors() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietErrors(const QuietErrors&) = delete;
-  QuietErrors& operator=(const QuietErrors&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
 
 // Owns one HDF5 identifier of any kind and closes it with the matching call.
 class Handle {
@@ -146,6 +131,10 @@ void H5File::write(std::string_view dataset, std::span<const std::int64_t> value
 void H5File::write(std::string_view dataset, std::span<const std::int32_t> values) {
   const hsize_t dims[1] = {values.size()};
   write_dataset(dataset, H5T_NATIVE_INT32, H5T_STD_I32LE, values.data(), 1, dims);
+}
+void H5File::write(std::string_view dataset, std::span<const std::uint8_t> values) {
+  const hsize_t dims[1] = {values.size()};
+  write_dataset(dataset, H5T_NATIVE_UINT8, H5T_STD_U8LE, values.data(), 1, dims);
 }
 void H5File::write(std::string_view dataset, const double* data, std::size_t rows, std::size_t cols) {
   const hsize_t dims[2] = {rows, cols};

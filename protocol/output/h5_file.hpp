@@ -30,6 +30,7 @@ class H5File {
   void write(std::string_view dataset, std::span<const double> values);
   void write(std::string_view dataset, std::span<const std::int64_t> values);
   void write(std::string_view dataset, std::span<const std::int32_t> values);
+  void write(std::string_view dataset, std::span<const std::uint8_t> values);
   // 2-D row-major datasets of rows x cols; data may be null when rows*cols == 0.
   void write(std::string_view dataset, const double* data, std::size_t rows, std::size_t cols);
   void write(std::string_view dataset, const std::int64_t* data, std::size_t rows, std::size_t cols);

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "protocol/output/atomic_file.hpp"
+#include "protocol/output/checkpoint_archive.hpp"
 #include "protocol/output/h5_file.hpp"
 
 namespace awj::protocol::output {
@@ -59,6 +60,36 @@ void HistoryTable::append(std::span<const double> row) {
   }
   for (std::size_t i = 0; i < row.size(); ++i) values_[i].push_back(row[i]);
   ++rows_;
+}
+
+namespace {
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += n + '\n';
+  return out;
+}
+}  // namespace
+
+void HistoryTable::save(CheckpointWriter& archive, const std::string& prefix) const {
+  archive.put_text(prefix + ".columns", joined(names_));
+  archive.put_count(prefix + ".rows", static_cast<std::int64_t>(rows_));
+  for (std::size_t i = 0; i < names_.size(); ++i) archive.put(prefix + "." + names_[i], values_[i]);
+}
+
+void HistoryTable::restore(const CheckpointReader& archive, const std::string& prefix) {
+  if (archive.text(prefix + ".columns") != joined(names_)) {
+    throw std::runtime_error("checkpoint '" + archive.path() + "': the history '" + prefix +
+                             "' has other columns than this program's '" + path_ + "'");
+  }
+  const auto rows = static_cast<std::size_t>(archive.count(prefix + ".rows"));
+  for (std::size_t i = 0; i < names_.size(); ++i) {
+    values_[i] = archive.doubles(prefix + "." + names_[i]);
+    if (values_[i].size() != rows) {
+      throw std::runtime_error("checkpoint '" + archive.path() + "': column '" + names_[i] +
+                               "' of '" + prefix + "' is not " + std::to_string(rows) + " rows");
+    }
+  }
+  rows_ = rows;
 }
 
 void HistoryTable::render_csv() {

@@ -12,6 +12,9 @@
 
 namespace awj::protocol::output {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 class HistoryTable {
  public:
   // columns: unique, non-empty names without '/'. expected_rows is only a
@@ -27,6 +30,11 @@ class HistoryTable {
   const std::vector<double>& column(std::size_t i) const { return values_.at(i); }
   const std::string& path() const { return path_; }
   const std::string& csv_path() const { return csv_path_; }
+
+  // Checkpoint and restart: the rows so far under keys "<prefix>.*"; restore
+  // refuses a checkpoint whose columns differ from this table's.
+  void save(CheckpointWriter& archive, const std::string& prefix) const;
+  void restore(const CheckpointReader& archive, const std::string& prefix);
 
  private:
   void render_csv();

@@ -31,6 +31,14 @@ class SnapshotSeries {
   const std::string& xdmf_path() const { return xdmf_path_; }
   // Path of snapshot number index (whether or not it has been written).
   std::string snapshot_path(std::size_t index) const;
+  // Checkpoint and restart: the snapshots written so far. restore() rewrites
+  // the index as it was at the checkpoint; the next snapshot overwrites any
+  // file a killed run wrote after it.
+  void save(CheckpointWriter& archive, const std::string& prefix) const { xdmf_.save(archive, prefix); }
+  void restore(const CheckpointReader& archive, const std::string& prefix) {
+    xdmf_.restore(archive, prefix);
+    xdmf_.write(xdmf_path_);
+  }
 
  private:
   std::string snapshot_name(std::size_t index) const;

@@ -5,8 +5,19 @@
 #include <utility>
 
 #include "protocol/output/atomic_file.hpp"
+#include "protocol/output/checkpoint_archive.hpp"
 
 namespace awj::protocol::output {
+
+void XdmfWriter::save(CheckpointWriter& archive, const std::string& prefix) const {
+  archive.put_text(prefix + ".grids", grids_);
+  archive.put_count(prefix + ".grid_count", static_cast<std::int64_t>(grid_count_));
+}
+
+void XdmfWriter::restore(const CheckpointReader& archive, const std::string& prefix) {
+  grids_ = archive.text(prefix + ".grids");
+  grid_count_ = static_cast<std::size_t>(archive.count(prefix + ".grid_count"));
+}
 namespace {
 
 void append_escaped(std::string& out, std::string_view text) {

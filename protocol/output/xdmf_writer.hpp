@@ -12,6 +12,9 @@
 
 namespace awj::protocol::output {
 
+class CheckpointWriter;
+class CheckpointReader;
+
 class XdmfWriter {
  public:
   XdmfWriter(std::string collection_name, Topology topology);
@@ -26,6 +29,9 @@ class XdmfWriter {
   std::size_t grid_count() const { return grid_count_; }
   std::string document() const;
   void write(const std::string& path) const;  // atomically
+  // Checkpoint and restart: the grids so far, under keys "<prefix>.*".
+  void save(CheckpointWriter& archive, const std::string& prefix) const;
+  void restore(const CheckpointReader& archive, const std::string& prefix);
 
  private:
   std::string name_;
