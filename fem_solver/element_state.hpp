@@ -1,7 +1,10 @@
 #pragma once
 // Per-element state, structure of arrays.
 
+#include <utility>
 #include <vector>
+
+#include "fem_solver/state_visit.hpp"
 
 namespace awj::fem {
 
@@ -30,6 +33,19 @@ struct ElementState {
                     &hourglass_energy})
       v->assign(static_cast<std::size_t>(n), 0.0);
     eroded.assign(static_cast<std::size_t>(n), 0);
+  }
+  // Checkpoint and restart (state_visit.hpp): everything but volume0, the
+  // mesh's, rebuilt identically by the Solver from the same Config.
+  template <class Visitor>
+  void visit_state(Visitor& v) {
+    const std::pair<const char*, std::vector<double>*> fields[] = {
+        {"sxx", &sxx}, {"syy", &syy}, {"szz", &szz}, {"sxy", &sxy}, {"syz", &syz}, {"szx", &szx},
+        {"volume", &volume}, {"critical_step", &critical_step}, {"bxx", &bxx}, {"byy", &byy}, {"bzz", &bzz},
+        {"bxy", &bxy}, {"byz", &byz}, {"bzx", &bzx}, {"plastic_strain", &plastic_strain},
+        {"temperature", &temperature}, {"damage", &damage}, {"internal_energy", &internal_energy},
+        {"hourglass_energy", &hourglass_energy}};
+    for (auto [key, values] : fields) state_visit::same_size(v, key, *values);
+    state_visit::same_size(v, "eroded", eroded);
   }
 };
 

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace awj::fem {
 
@@ -42,6 +43,16 @@ struct EnergyBalance {
     const double scale = std::max({kinetic0 + internal0 + std::abs(external_work), accounted(),
                                    std::numeric_limits<double>::min()});
     return residual() / scale;
+  }
+  // Checkpoint and restart (state_visit.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v) {
+    const std::pair<const char*, double*> terms[] = {
+        {"kinetic", &kinetic}, {"internal", &internal}, {"hourglass", &hourglass}, {"plastic_work", &plastic_work},
+        {"eroded_kinetic", &eroded_kinetic}, {"eroded_internal", &eroded_internal},
+        {"eroded_hourglass", &eroded_hourglass}, {"boundary_absorbed", &boundary_absorbed},
+        {"external_work", &external_work}, {"kinetic0", &kinetic0}, {"internal0", &internal0}};
+    for (auto [key, value] : terms) v.scalar(key, *value);
   }
 };
 

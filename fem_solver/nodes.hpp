@@ -1,7 +1,10 @@
 #pragma once
 // Nodal state, structure of arrays.
 
+#include <utility>
 #include <vector>
+
+#include "fem_solver/state_visit.hpp"
 
 namespace awj::fem {
 
@@ -14,6 +17,15 @@ struct Nodes {
   std::vector<double> mass;                    // lumped mass (kg)
   int size() const { return static_cast<int>(x.size()); }
   void resize(int n);
+  // Checkpoint and restart (state_visit.hpp): what evolves; x0 and mass are
+  // the mesh's, rebuilt identically by the Solver from the same Config.
+  template <class Visitor>
+  void visit_state(Visitor& v) {
+    const std::pair<const char*, std::vector<double>*> fields[] = {
+        {"x", &x},   {"y", &y},   {"z", &z},   {"vx", &vx},         {"vy", &vy},         {"vz", &vz},
+        {"ax", &ax}, {"ay", &ay}, {"az", &az}, {"fx_ext", &fx_ext}, {"fy_ext", &fy_ext}, {"fz_ext", &fz_ext}};
+    for (auto [key, values] : fields) state_visit::same_size(v, key, *values);
+  }
 };
 
 inline void Nodes::resize(int n) {

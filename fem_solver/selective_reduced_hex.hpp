@@ -27,10 +27,12 @@
 // the mean gradient, and the element is the one-point brick without
 // hourglass forces to round-off.
 
+#include <utility>
 #include <vector>
 
 #include "fem_solver/element_loop.hpp"
 #include "fem_solver/hex8.hpp"
+#include "fem_solver/state_visit.hpp"
 
 namespace awj::fem {
 
@@ -47,6 +49,15 @@ struct GaussPointState {
     for (auto* v : {&sxx, &syy, &szz, &sxy, &syz, &szx, &bxx, &byy, &bzz, &bxy, &byz, &bzx, &plastic_strain, &damage})
       v->assign(n, 0.0);
     temperature.assign(n, room_temperature);
+  }
+  // Checkpoint and restart (state_visit.hpp): every point's history.
+  template <class Visitor>
+  void visit_state(Visitor& v) {
+    const std::pair<const char*, std::vector<double>*> fields[] = {
+        {"sxx", &sxx}, {"syy", &syy}, {"szz", &szz}, {"sxy", &sxy}, {"syz", &syz}, {"szx", &szx},
+        {"bxx", &bxx}, {"byy", &byy}, {"bzz", &bzz}, {"bxy", &bxy}, {"byz", &byz}, {"bzx", &bzx},
+        {"plastic_strain", &plastic_strain}, {"temperature", &temperature}, {"damage", &damage}};
+    for (auto [key, values] : fields) state_visit::same_size(v, key, *values);
   }
 };
 

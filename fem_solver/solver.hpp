@@ -118,6 +118,13 @@ class Solver {
   const std::vector<std::array<int, 4>>& non_reflecting_faces() const { return dashpot_faces_; }
   EnergyBalance energy_balance() const;
 
+  // Checkpoint and restart: lists every value a later step reads, for a
+  // Visitor that saves it or one that restores it into a Solver freshly
+  // built from the same Config (state_visit.hpp); defined in
+  // solver_state.hpp, which the code that checkpoints includes.
+  template <class Visitor>
+  void visit_state(Visitor& v);
+
   // Force the wall exerted on the body during the last step (N).
   Eigen::Vector3d wall_force(int wall) const;
   // Time integral of the wall's normal force since the start (N s).

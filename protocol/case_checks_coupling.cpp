@@ -56,6 +56,15 @@ void check_coupling(const Checker& k, const Scope& s) {
   k.number(g, "particles_behind", between(0, 1e6), 0);
   k.number(g, "step_collapse", Range{0, true, 1, true, ""}, 1e-3);
   if (!k.has(g, "warn_only")) g.msg->GetReflection()->SetBool(g.msg, k.field(g, "warn_only"), false);
+  if (k.has(s, "checkpoint")) {
+    Scope p = k.child(s, "checkpoint", false);
+    const double windows = k.number(p, "every_windows", between(0, 1e9), 0);
+    const double seconds = k.number(p, "every_wall_seconds", between(0, 1e6, "s"), 0.0);
+    if (windows == 0 && seconds == 0) {
+      k.fail(k.line_of(s, "checkpoint"), k.dotted(s, "checkpoint"), "{}",
+             "asks for checkpoints but gives no period; set every_windows or every_wall_seconds (or remove the block)");
+    }
+  }
 }
 
 }  // namespace awj::protocol

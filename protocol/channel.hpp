@@ -13,6 +13,8 @@
 namespace awj::protocol {
 
 inline constexpr unsigned kProtocolVersion = 1;
+/// The Hello capability of a participant that writes checkpoints and restarts from them.
+inline constexpr const char* kCheckpointCapability = "checkpoint";
 
 /// Socket settings, explicit rather than ZeroMQ's defaults (see docs/protocol.md).
 struct ChannelOptions {

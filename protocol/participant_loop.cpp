@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 #include "protocol/case_error.hpp"
 #include "protocol/endpoint.hpp"
@@ -18,6 +19,16 @@ wire::Envelope error_envelope(const std::string& origin, const std::string& reas
 }
 
 }  // namespace
+
+void Participant::save_checkpoint(std::uint64_t, double) {
+  throw std::runtime_error(name() + " cannot write checkpoints (it does not list the capability \"" +
+                           std::string(kCheckpointCapability) + "\")");
+}
+
+void Participant::restore_checkpoint(std::uint64_t, double) {
+  throw std::runtime_error(name() + " cannot restart from a checkpoint (it does not list the capability \"" +
+                           std::string(kCheckpointCapability) + "\")");
+}
 
 int run_participant(Participant& p, const ParticipantOptions& options) {
   const std::string me = p.name();
@@ -78,6 +89,13 @@ int run_participant(Participant& p, const ParticipantOptions& options) {
   } catch (const std::exception& e) {
     return fail(std::string("cannot set up the model: ") + e.what(), true);
   }
+  if (welcome.has_restart()) {
+    try {
+      p.restore_checkpoint(welcome.restart().window(), welcome.restart().time());
+    } catch (const std::exception& e) {
+      return fail(std::string("cannot restart: ") + e.what(), true);
+    }
+  }
 
   wire::Box region = welcome.region();
   try {
@@ -97,6 +115,7 @@ int run_participant(Participant& p, const ParticipantOptions& options) {
         p.read_forces(in.advance());
         region = in.advance().region();
         p.advance_to(in.advance().window_end());
+        if (in.advance().checkpoint()) p.save_checkpoint(in.advance().window(), in.advance().window_end());
       } else if (in.has_stop()) {
         wire::Envelope bye;
         bye.mutable_goodbye()->set_summary_json(p.finish(true, in.stop().reason()));

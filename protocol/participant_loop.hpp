@@ -4,6 +4,7 @@
 // A solver implements `Participant` (a thin adapter over its physics library);
 // this loop owns the messages, the timeouts and the error handling.
 #include <chrono>
+#include <cstdint>
 #include <string>
 
 #include "protocol/coupling.pb.h"
@@ -26,6 +27,15 @@ class Participant {
   virtual int advance_to(double t_end) = 0;
   /// Writes final output; returns the run summary as JSON. `ok` false on error.
   virtual std::string finish(bool ok, const std::string& why) = 0;
+  /// Checkpoint and restart (docs/protocol.md, "Checkpoint and restart"). A
+  /// participant that overrides both lists "checkpoint" in capabilities().
+  /// save_checkpoint runs after advance_to() of a window whose Advance asked
+  /// for one (before write_state()) and makes everything the next window
+  /// reads durable; restore_checkpoint runs after configure() when the
+  /// Welcome restarts a run from that window, and puts it all back, so that
+  /// the run goes on bit for bit as if it had not stopped.
+  virtual void save_checkpoint(std::uint64_t window, double time);
+  virtual void restore_checkpoint(std::uint64_t window, double time);
 };
 
 struct ParticipantOptions {

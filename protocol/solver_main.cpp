@@ -76,6 +76,13 @@ int solver_main(int argc, char** argv, const std::string& program, const Partici
                 << "\n";
       return kExitBadInput;
     }
+    if (c.coupling().has_checkpoint()) {
+      // Checkpoints are asked for by the coupler; alone, none would be written.
+      std::cerr << program << ": refused case: " << cl.value("--case")
+                << ": coupling.checkpoint: a solver run alone (--case) writes no checkpoints; run the case with "
+                   "./run_coupled.sh, which writes them and can --restart, or remove the block\n";
+      return kExitBadInput;
+    }
     return run_alone(*p, c);
   }
 

@@ -3,8 +3,10 @@
 // title and output schedule from the Welcome, the timing of each window, the
 // common head of a State, and the run summary's common part.
 #include <chrono>
+#include <cstdint>
 #include <string>
 
+#include "protocol/output/checkpoint_archive.hpp"
 #include "protocol/output/run_summary.hpp"
 #include "protocol/participant_loop.hpp"
 
@@ -15,6 +17,14 @@ class SolverParticipant : public Participant {
   SolverParticipant(std::string name, std::string program, std::string out_dir)
       : name_(std::move(name)), program_(std::move(program)), out_dir_(std::move(out_dir)) {}
   std::string name() const override { return name_; }
+  /// <out>/checkpoint/<name>_<window>.h5: this class's own values (output
+  /// schedule, last window's step count, compute time) and then save_model's.
+  /// Keeps the newest two of this participant's checkpoints: the coupler's
+  /// own checkpoint, written once every participant's State of that window
+  /// is in, may still name the older one when a run is killed.
+  void save_checkpoint(std::uint64_t window, double time) final;
+  void restore_checkpoint(std::uint64_t window, double time) final;
+  std::string checkpoint_path(std::uint64_t window) const;
 
  protected:
   /// Takes the case title and output interval of the run.
@@ -38,6 +48,11 @@ class SolverParticipant : public Participant {
   std::string publish(const output::RunSummary& s) const;
 
   const std::string& out_dir() const { return out_dir_; }
+
+  /// Every value of the model and its output that the next window reads, bit
+  /// for bit (restore_model gets a model freshly configured from the same case).
+  virtual void save_model(output::CheckpointWriter& archive) const = 0;
+  virtual void restore_model(const output::CheckpointReader& archive) = 0;
 
  private:
   std::string name_, program_, out_dir_, case_title_;

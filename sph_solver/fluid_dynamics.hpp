@@ -173,6 +173,11 @@ class FluidDynamics {
   /// largest shift of one step, of h (particle_shifting.cpp).
   static constexpr double kShiftFreeSurface = 0.8, kShiftInterior = 0.95, kMaxShiftPerStep = 0.05;
 
+  /// What the last rate evaluation left for the passes and the step that
+  /// follow it, for checkpoints (solver_state.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
+
  private:
   template <class KernelT>
   void compute_rates_with(Particles& particles, const NeighbourGrid& grid, const WallParticles* walls,

@@ -36,6 +36,9 @@ class ImpactRecord {
   void touch(double time, std::int64_t id, const Eigen::Vector3d& position, const Eigen::Vector3d& velocity,
              const Eigen::Vector3d& normal, const Eigen::Vector3d& surface_velocity);
   const std::vector<Impact>& impacts() const { return impacts_; }
+  /// The impacts so far, for checkpoints (solver_state.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
 
  private:
   std::unordered_set<std::int64_t> seen_;

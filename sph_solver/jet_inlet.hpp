@@ -57,6 +57,9 @@ class InletEmitter {
   double equivalent_diameter() const { return equivalent_diameter_; }
   long long layers_emitted() const { return layers_; }
   std::uint64_t grains_emitted() const { return grains_; }
+  /// The emission schedule and the random streams, for checkpoints (solver_state.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
 
  private:
   JetInlet inlet_;

@@ -85,6 +85,9 @@ class MaterialStream {
   double count_fraction() const { return count_fraction_; }
   std::uint64_t total_assigned() const { return total_; }
   std::uint64_t abrasive_assigned() const { return abrasive_; }
+  /// The engine and the counts, for checkpoints (solver_state.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
 
  private:
   double count_fraction_;

@@ -29,6 +29,10 @@ struct Particles {
 
   std::size_t size() const { return id.size(); }
 
+  /// Every field, for checkpoints (solver_state.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
+
   /// Keeps the particles whose keep[i] is nonzero, in order (every field).
   /// Returns the number removed. No allocation: compacts in place.
   std::size_t compact(const std::vector<std::uint8_t>& keep) {

@@ -143,6 +143,12 @@ class Solver {
   const Config& config() const { return config_; }
   const std::vector<MaterialEos>& eos() const { return eos_; }
 
+  /// Every value the next step reads, for checkpoints: saved through a
+  /// visitor, or restored into a Solver made from the same Config, after
+  /// which the run goes on bit for bit (solver_state.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
+
  private:
   void half_kick(double half_dt);
   void update_smoothing_length(double half_dt);

@@ -27,6 +27,9 @@ struct SurfacePlanes {
   std::vector<double> jx, jy, jz;  ///< impulse given to the particle since the planes were set [N s]
 
   std::size_t size() const { return px.size(); }
+  /// Every field, for checkpoints (solver_state.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
   void clear() {
     for (auto* v : fields()) v->clear();
   }

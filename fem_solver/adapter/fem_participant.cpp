@@ -10,10 +10,14 @@
 #include <iterator>
 #include <limits>
 #include <span>
+#include <sstream>
 #include <stdexcept>
 
 #include "fem_solver/adapter/config_from_case.hpp"
 #include "fem_solver/mesh_quality.hpp"
+#include "fem_solver/solver_state.hpp"
+#include "fem_solver/state_visit.hpp"
+#include "protocol/output/checkpoint_archive.hpp"
 #include "protocol/output/run_summary.hpp"
 #include "protocol/region.hpp"
 
@@ -30,6 +34,8 @@ FemParticipant::FemParticipant(std::string name, std::string out_dir)
 void FemParticipant::configure(const wire::Welcome& w) {
   if (!w.has_surface_case()) throw std::runtime_error("the coupler sent no surface (fem) part of the case");
   begin(w);
+  // A restart's output is that of its checkpoint (restore_model): nothing of t = 0 is written again.
+  const bool restart = w.has_restart();
   const Config config = config_from_case(w.surface_case());
   solver_ = std::make_unique<Solver>(config);
   series_ = std::make_unique<protocol::output::SnapshotSeries>(out_dir(), "fem", protocol::output::Topology::Hexahedra);
@@ -41,12 +47,8 @@ void FemParticipant::configure(const wire::Welcome& w) {
     through_depth_ = through_depth(solver_->nodes(), probe_->entry, probe_->direction);
     depth_max_ = -std::numeric_limits<double>::infinity();
     profile_path_ = out_dir() + "/fem_crater_profile.csv";
-    std::ofstream csv(profile_path_, std::ios::trunc);
-    csv << "time,offset,depth\n";
-    if (!csv) {
-      throw std::runtime_error("cannot write " + profile_path_ +
-                               " (the crater profile of fem.penetration): check that the output folder is writable");
-    }
+    profile_csv_ = "time,offset,depth\n";
+    if (!restart) rewrite_crater_profile();
   }
   history_ = std::make_unique<protocol::output::HistoryTable>(out_dir() + "/" + name() + "_history.h5", history_columns_);
   momentum0_ = solver_->momentum();
@@ -71,9 +73,46 @@ void FemParticipant::configure(const wire::Welcome& w) {
   std::fprintf(stderr, "%s: mesh quality (Verdict): largest edge ratio %.4g (element %d), smallest scaled Jacobian %.4g "
                "(element %d)\n", name().c_str(), quality_.max_edge_ratio, quality_.max_edge_ratio_element,
                quality_.min_scaled_jacobian, quality_.min_scaled_jacobian_element);
-  write_snapshot();
-  append_history(0);
+  if (!restart) {
+    write_snapshot();
+    append_history(0);
+    history_->flush();
+  }
+}
+
+template <class Visitor>
+void FemParticipant::visit_state(Visitor& v) {
+  auto solver = v.nested("solver");
+  solver_->visit_state(solver);
+  auto a = v.nested("adapter");
+  a.scalar("last_snapshot_time", last_snapshot_time_);
+  state_visit::same_size(a, "peak_wall_force", peak_wall_force_);
+  state_visit::vector3(a, "momentum0", momentum0_);
+  auto balance = a.nested("balance");
+  balance_.visit_state(balance);
+  a.scalar("balance_time", balance_time_);
+  a.scalar("depth", depth_);
+  a.scalar("depth_max", depth_max_);
+  a.text("crater_profile_csv", profile_csv_);
+}
+
+void FemParticipant::save_model(protocol::output::CheckpointWriter& archive) const {
+  protocol::output::CheckpointSaver saver(archive);
+  const_cast<FemParticipant*>(this)->visit_state(saver);  // a saving visitor only reads
+  history_->save(archive, "history");
+  series_->save(archive, "snapshots");
+}
+
+void FemParticipant::restore_model(const protocol::output::CheckpointReader& archive) {
+  protocol::output::CheckpointLoader loader(archive);
+  visit_state(loader);
+  history_->restore(archive, "history");
+  series_->restore(archive, "snapshots");
+  // The restarted coupler has no faces yet: the first State carries them again.
+  sent_revision_ = -1;
+  // The files as of the checkpoint, cutting off what a killed run wrote after it.
   history_->flush();
+  if (probe_) rewrite_crater_profile();
 }
 
 void FemParticipant::write_state(wire::State& s, const wire::Box& region) {
@@ -217,12 +256,24 @@ void FemParticipant::write_snapshot() {
 void FemParticipant::write_crater_profile() {
   if (!probe_) return;
   crater_profile(solver_->nodes(), solver_->surface_faces(), *probe_, through_depth_, profile_);
-  std::ofstream csv(profile_path_, std::ios::app);
-  csv.precision(12);
+  std::ostringstream rows;
+  rows.precision(12);
   for (int i = 0; i < probe_->points; ++i) {
-    csv << solver_->time() << ',' << profile_offset(*probe_, i) << ',' << profile_[i] << '\n';
+    rows << solver_->time() << ',' << profile_offset(*probe_, i) << ',' << profile_[i] << '\n';
   }
+  profile_csv_ += rows.str();
+  std::ofstream csv(profile_path_, std::ios::app);
+  csv << rows.str();
   if (!csv) throw std::runtime_error("cannot append to " + profile_path_ + ": check the free space of the output folder");
+}
+
+void FemParticipant::rewrite_crater_profile() const {
+  std::ofstream csv(profile_path_, std::ios::trunc);
+  csv << profile_csv_;
+  if (!csv) {
+    throw std::runtime_error("cannot write " + profile_path_ +
+                             " (the crater profile of fem.penetration): check that the output folder is writable");
+  }
 }
 
 void FemParticipant::append_history(int substeps) {

@@ -12,6 +12,7 @@
 #include "fem_solver/penetration.hpp"
 #include "fem_solver/mesh_quality.hpp"
 #include "fem_solver/solver.hpp"
+#include "protocol/channel.hpp"
 #include "protocol/output/history_table.hpp"
 #include "protocol/output/snapshot_series.hpp"
 #include "protocol/solver_participant.hpp"
@@ -23,18 +24,31 @@ class FemParticipant : public protocol::SolverParticipant {
   FemParticipant(std::string name, std::string out_dir);
 
   wire::Role role() const override { return wire::SURFACE; }
-  std::vector<std::string> capabilities() const override { return {"subcycling"}; }
+  std::vector<std::string> capabilities() const override { return {"subcycling", protocol::kCheckpointCapability}; }
   void configure(const wire::Welcome& welcome) override;
   void write_state(wire::State& state, const wire::Box& region) override;
   void read_forces(const wire::Advance& advance) override;
   int advance_to(double t_end) override;
   std::string finish(bool ok, const std::string& why) override;
 
+ protected:
+  // The solver's state, this adapter's evolving values and its output's
+  // (history rows, snapshot index, crater profile text), under keys
+  // "solver.*", "adapter.*", "history.*", "snapshots.*".
+  void save_model(protocol::output::CheckpointWriter& archive) const override;
+  void restore_model(const protocol::output::CheckpointReader& archive) override;
+
  private:
+  // The adapter's own evolving values (and, nested, the solver's) for both
+  // directions of a checkpoint (fem_solver/state_visit.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v);
   void write_snapshot();
   void append_history(int substeps);
   // With a probe: the crater profile now, appended to fem_crater_profile.csv.
   void write_crater_profile();
+  // Writes profile_csv_ as the whole fem_crater_profile.csv.
+  void rewrite_crater_profile() const;
   // The State's progress text: the depth (with a probe) and the eroded count.
   std::string progress() const;
   // Initial volume of the eroded elements (m^3): their mass rho V0 over rho.
@@ -70,6 +84,7 @@ class FemParticipant : public protocol::SolverParticipant {
   double depth_ = 0, depth_max_ = 0;     // at the last window, and the largest so far (m)
   std::vector<double> profile_;          // depth at each profile point, reused
   std::string profile_path_;             // <out>/fem_crater_profile.csv
+  std::string profile_csv_;              // what it holds: a restart rewrites it, cutting off what came later
 };
 
 }  // namespace awj::fem

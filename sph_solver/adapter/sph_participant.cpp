@@ -11,6 +11,7 @@
 #include "protocol/output/run_summary.hpp"
 #include "protocol/region.hpp"
 #include "sph_solver/adapter/config_from_case.hpp"
+#include "sph_solver/solver_state.hpp"
 
 namespace awj::sph {
 SphParticipant::SphParticipant(std::string name, std::string out_dir)
@@ -71,8 +72,50 @@ void SphParticipant::configure(const wire::Welcome& w) {
                  name().c_str(), j, in.water_mass_flow, in.abrasive_mass_flow, e.sites_per_layer(), e.layer_period(),
                  abrasive, e.equivalent_diameter(), in.diameter);
   }
+  // A restart restores the history and the snapshot index of the run it
+  // continues (restore_model): the t = 0 snapshot would rewrite the index
+  // with one entry, and the t = 0 row is in the restored history already.
+  if (w.has_restart()) return;
   write_snapshot();
   append_history();
+}
+
+template <class Visitor>
+void SphParticipant::visit_outputs(Visitor& v) {
+  auto impacts = v.nested("impacts");
+  impacts_.visit_state(impacts);
+  v.scalar("peak_pressure", peak_pressure_);
+  v.scalar("peak_pressure_time", peak_pressure_time_);
+  v.scalar("last_snapshot_time", last_snapshot_time_);
+  // Of the model as configure() made it, so the same on a restart; saved all
+  // the same, so that the summary never depends on that.
+  state_detail::vector3(v, "momentum0", momentum0_);
+  v.scalar("kinetic0", kinetic0_);
+  v.scalar("energy0", energy0_);
+  // The energies of the last history row, which the next State sends.
+  v.scalar("kinetic", kinetic_);
+  v.scalar("internal", internal_);
+  v.scalar("energy_time", energy_time_);
+}
+
+void SphParticipant::save_model(protocol::output::CheckpointWriter& archive) const {
+  const protocol::output::CheckpointSaver sph = protocol::output::CheckpointSaver(archive).nested("sph");
+  auto solver = sph.nested("solver");
+  const_cast<Solver&>(*solver_).visit_state(solver);  // the saver only reads
+  auto outputs = sph.nested("adapter");
+  const_cast<SphParticipant&>(*this).visit_outputs(outputs);
+  history_->save(archive, "sph.history");
+  series_->save(archive, "sph.snapshots");
+}
+
+void SphParticipant::restore_model(const protocol::output::CheckpointReader& archive) {
+  const protocol::output::CheckpointLoader sph = protocol::output::CheckpointLoader(archive).nested("sph");
+  auto solver = sph.nested("solver");
+  solver_->visit_state(solver);
+  auto outputs = sph.nested("adapter");
+  visit_outputs(outputs);
+  history_->restore(archive, "sph.history");
+  series_->restore(archive, "sph.snapshots");
 }
 
 void SphParticipant::append_history() {

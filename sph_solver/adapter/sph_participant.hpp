@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "protocol/channel.hpp"
 #include "protocol/output/history_table.hpp"
 #include "protocol/output/snapshot_series.hpp"
 #include "protocol/solver_participant.hpp"
@@ -22,14 +23,24 @@ class SphParticipant : public protocol::SolverParticipant {
   SphParticipant(std::string name, std::string out_dir);
 
   wire::Role role() const override { return wire::PARTICLES; }
-  std::vector<std::string> capabilities() const override { return {"subcycling"}; }
+  std::vector<std::string> capabilities() const override { return {"subcycling", protocol::kCheckpointCapability}; }
   void configure(const wire::Welcome& welcome) override;
   void write_state(wire::State& state, const wire::Box& region) override;
   void read_forces(const wire::Advance& advance) override;
   int advance_to(double t_end) override;
   std::string finish(bool ok, const std::string& why) override;
 
+ protected:
+  /// The solver's state (solver_state.hpp), the history, the snapshot index
+  /// and the adapter's own running values; what only buffers the last
+  /// window's messages (sent_, plane_of_, planes_) the first write_state and
+  /// read_forces after the restart fill again.
+  void save_model(protocol::output::CheckpointWriter& archive) const override;
+  void restore_model(const protocol::output::CheckpointReader& archive) override;
+
  private:
+  template <class Visitor>
+  void visit_outputs(Visitor& v);  // the adapter's running values (sph_participant.cpp)
   void write_snapshot();
   void append_history();
   void record_impacts(const wire::Advance& advance);  // first contacts of the abrasive

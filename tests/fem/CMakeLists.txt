@@ -34,3 +34,12 @@ target_compile_definitions(fem_case_tests PRIVATE
 # and spinning threads then slow the Taylor bar (2366 nodes) tenfold.
 gtest_discover_tests(fem_case_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fem TIMEOUT 60
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# Checkpoint and restart: the physics library's state through the HDF5
+# checkpoint (Solver::visit_state), and the adapter's whole restart. One
+# thread: bit identity needs the reductions' order fixed.
+add_executable(fem_checkpoint_tests checkpoint_restart_test.cpp fem_participant_restart_test.cpp)
+target_link_libraries(fem_checkpoint_tests PRIVATE fem_adapter GTest::gtest_main)
+target_compile_definitions(fem_checkpoint_tests PRIVATE AWJ_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+gtest_discover_tests(fem_checkpoint_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fem TIMEOUT 120
+                     ENVIRONMENT OMP_NUM_THREADS=1)

@@ -30,3 +30,9 @@ add_executable(sph_case_tests config_from_case_test.cpp)
 target_link_libraries(sph_case_tests PRIVATE sph_adapter GTest::gtest_main)
 gtest_discover_tests(sph_case_tests)
 gtest_discover_tests(sph_tests)
+
+# Checkpoint and restart of the solver (sph_solver/solver_state.hpp) and of
+# its adapter, through the archive of protocol/output.
+add_executable(sph_checkpoint_tests solver_checkpoint_test.cpp sph_participant_checkpoint_test.cpp)
+target_link_libraries(sph_checkpoint_tests PRIVATE sph_adapter GTest::gtest_main)
+gtest_discover_tests(sph_checkpoint_tests)
