@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs a case: the coupler and the solvers it needs, on this machine.
-#   ./run_coupled.sh [CASE] [--out DIR] [--bind ENDPOINT] [--only LIST]
+#   ./run_coupled.sh [CASE] [--out DIR] [--bind ENDPOINT] [--only LIST] [--restart DIR]
 # CASE is a file (cases/awjm_100MPa.textproto) or a name in cases/ (awjm_100MPa);
 # default awjm_100MPa.
 #   --out DIR          output folder; default out/<case name>
@@ -8,6 +8,9 @@
 #                      that a solver started by hand elsewhere
 #                      (sph_solver --connect tcp://HOST:5555) can join
 #   --only LIST        starts only these here (e.g. coupler,fem_solver) and waits for the others
+#   --restart DIR      continues the run of CASE whose output is in DIR from its last checkpoint
+#                      (a case with coupling.checkpoint; docs/protocol.md, "Checkpoint and restart")
+#                      and goes on writing there; the logs are appended to
 #   -h, --help         this help
 # Threads: SPH_THREADS, FEM_THREADS, COUPLER_THREADS override the defaults.
 # One run per output folder: a second run into a busy one exits 2.
@@ -15,7 +18,7 @@
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 
-case_arg="awjm_100MPa" out="" endpoint="" only=""
+case_arg="awjm_100MPa" out="" endpoint="" only="" restart=""
 # An option's value, or exit 2 saying what it needs.
 need() { [[ -n ${2:-} ]] || { echo "run_coupled.sh: $1 needs $3 (see --help)" >&2; exit 2; }; }
 while (($#)); do
@@ -23,6 +26,7 @@ while (($#)); do
     --out) need "$1" "${2:-}" "a directory"; out=$2; shift 2 ;;
     --bind) need "$1" "${2:-}" "an endpoint"; endpoint=$2; shift 2 ;;
     --only) need "$1" "${2:-}" "a list of programs"; only=$2; shift 2 ;;
+    --restart) need "$1" "${2:-}" "the output folder of the run to continue"; restart=$2; shift 2 ;;
     -h|--help) sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$0"; exit 0 ;;
     -*) echo "run_coupled.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) case_arg=$1; shift ;;
@@ -38,6 +42,16 @@ if [[ ! -f $case_file ]]; then
   exit 2
 fi
 name=$(basename "$case_file" .textproto)
+if [[ -n $restart ]]; then
+  if [[ -n $out && $out != "$restart" ]]; then
+    echo "run_coupled.sh: --restart $restart goes on writing into $restart; leave out --out $out" >&2; exit 2
+  fi
+  if [[ ! -f $restart/checkpoint/coupler.h5 ]]; then
+    echo "run_coupled.sh: --restart $restart: no checkpoint there ($restart/checkpoint/coupler.h5); a run writes one when its case has coupling.checkpoint" >&2
+    exit 2
+  fi
+  out=$restart
+fi
 out=${out:-out/$name}
 mkdir -p "$out"
 # One run per output folder, before anything is written there: the lock is
@@ -94,7 +108,12 @@ names=() pids=()
 start() {  # start NAME ARGS...
   local n=$1; shift
   if [[ -n $only && ",$only," != *",$n,"* ]]; then return; fi
-  OMP_NUM_THREADS=${threads[$n]} "$bin/$n" "$@" >"$out/$n.log" 2>&1 &
+  if [[ -n $restart ]]; then
+    echo "--- restart from the last checkpoint" >>"$out/$n.log"
+    OMP_NUM_THREADS=${threads[$n]} "$bin/$n" "$@" >>"$out/$n.log" 2>&1 &
+  else
+    OMP_NUM_THREADS=${threads[$n]} "$bin/$n" "$@" >"$out/$n.log" 2>&1 &
+  fi
   names+=("$n"); pids+=($!)
 }
 stop_all() {
@@ -112,7 +131,7 @@ stop_all() {
 trap 'echo; echo "run_coupled.sh: interrupted, stopping all" >&2; stop_all; exit 1' INT TERM
 
 rm -f "$out/progress.txt"
-start coupler --case "$case_file" --bind "$endpoint" --out "$out" --quiet
+start coupler --case "$case_file" --bind "$endpoint" --out "$out" --quiet ${restart:+--restart}
 [[ $kind != fem ]] && start sph_solver --connect "$connect" --out "$out"
 [[ $kind != sph ]] && start fem_solver --connect "$connect" --out "$out"
 for i in "${!names[@]}"; do echo "${names[$i]} ${pids[$i]}"; done >"$out/processes.txt"
@@ -170,6 +189,8 @@ if [[ -n $failed ]]; then
     fi
   done
   echo "run_coupled.sh: logs in $out/*.log" >&2
+  # A restart the coupler refused (another case, no checkpoint) is bad input.
+  [[ $failed == coupler && $rc_failed == 2 ]] && exit 2
   exit 1
 fi
 [[ -f $out/progress.txt ]] && cat "$out/progress.txt" >&2

@@ -45,6 +45,37 @@ class PenaltyContact {
 
   const ContactResult& result() const { return result_; }
 
+  /// Checkpoint and restart (protocol/output/checkpoint_archive.hpp): what a
+  /// window carries to the next, the contacts' penetrations and stiffnesses
+  /// and the face revision they were measured against. The rest is rebuilt
+  /// by every compute().
+  template <class Visitor>
+  void visit_state(Visitor& v) {
+    std::vector<std::int64_t> id;
+    std::vector<double> penetration, ignored, stiffness;
+    if constexpr (Visitor::saving) {
+      for (const Carried& c : carried_) {
+        id.push_back(c.id);
+        penetration.push_back(c.penetration);
+        ignored.push_back(c.ignored);
+        stiffness.push_back(c.stiffness);
+      }
+    }
+    v.array("carried_id", id);
+    v.array("carried_penetration", penetration);
+    v.array("carried_ignored", ignored);
+    v.array("carried_stiffness", stiffness);
+    bool has_revision = last_revision_.has_value();
+    std::uint64_t revision = last_revision_.value_or(0);
+    v.scalar("has_last_revision", has_revision);
+    v.scalar("last_revision", revision);
+    if constexpr (!Visitor::saving) {
+      carried_.resize(id.size());
+      for (std::size_t i = 0; i < id.size(); ++i) carried_[i] = {id[i], penetration[i], ignored[i], stiffness[i]};
+      last_revision_ = has_revision ? std::optional<std::uint64_t>(revision) : std::nullopt;
+    }
+  }
+
  private:
   void resize_buffers(std::size_t particle_count, std::size_t node_count);
   void find_and_resolve_contacts(const ParticleInterface& particles, const SurfaceInterface& surface,

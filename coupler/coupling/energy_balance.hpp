@@ -1,4 +1,5 @@
 #pragma once
+#include <utility>
 // The coupled energy balance of the jet and the target, from the energy
 // accounts the two participants report each window (protocol EnergyAccount).
 //
@@ -54,6 +55,23 @@ class CoupledEnergyBalance {
 
   const EnergyAccount& jet() const { return jet_; }
   const EnergyAccount& target() const { return target_; }
+
+  /// Checkpoint and restart (protocol/output/checkpoint_archive.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v) {
+    v.scalar("started", started_);
+    const std::pair<const char*, EnergyAccount*> accounts[] = {
+        {"jet0", &jet0_}, {"target0", &target0_}, {"jet", &jet_}, {"target", &target_}};
+    for (const auto& [name, a] : accounts) {
+      auto n = v.nested(name);
+      n.scalar("kinetic", a->kinetic);
+      n.scalar("internal", a->internal);
+      n.scalar("dissipated", a->dissipated);
+      n.scalar("supplied", a->supplied);
+      n.scalar("coupling_work", a->coupling_work);
+      n.scalar("other_work", a->other_work);
+    }
+  }
 
  private:
   bool started_ = false;

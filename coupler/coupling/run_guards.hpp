@@ -52,6 +52,13 @@ class RunGuards {
 
   const GuardSettings& settings() const { return settings_; }
 
+  /// Checkpoint and restart (protocol/output/checkpoint_archive.hpp).
+  template <class Visitor>
+  void visit_state(Visitor& v) {
+    v.array("first_steps", first_steps_);
+    v.scalar("warned_energy", warned_energy_);
+  }
+
  private:
   GuardSettings settings_;
   std::vector<double> first_steps_;

@@ -1,5 +1,5 @@
 # The coupler program: a thin ZeroMQ server over the contact and window libraries.
-add_library(coupler_server STATIC coupling_server.cpp coupling_window.cpp coupling_report.cpp coupling_support.cpp
+add_library(coupler_server STATIC coupling_server.cpp coupling_window.cpp coupling_report.cpp coupling_checkpoint.cpp coupling_support.cpp
             interface_from_wire.cpp)
 target_include_directories(coupler_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coupler_server PUBLIC coupler_contact coupler_coupling protocol_transport protocol_output protocol_case)

@@ -52,7 +52,7 @@ void CouplingServer::write_progress(bool force) {
   const auto now = Clock::now();
   if (!force && now - last_progress_ < std::chrono::milliseconds(500)) return;
   last_progress_ = now;
-  const double wall = seconds_since(started_);
+  const double wall = wall_before_restart_ + seconds_since(started_);
   const double frac = time_ / case_.end_time();
   const double rate = windows_ / std::max(wall, 1e-9);
   const double eta = frac > 0 ? wall * (1 - frac) / frac : 0;
@@ -81,7 +81,7 @@ void CouplingServer::write_summary(bool ok, const std::string& why) const {
   s.set("end_time", case_.end_time());
   s.set("time_reached", time_);
   s.set("windows", windows_);
-  s.set("wall_seconds", seconds_since(started_));
+  s.set("wall_seconds", wall_before_restart_ + seconds_since(started_));
   // Coupling overhead: the part of the loop's wall time that the slower
   // participant did not spend computing (docs/performance.md).
   auto& t = s.object("timing");

@@ -165,6 +165,13 @@ void CouplingServer::join() {
       refuse(std::string("case '") + case_.title() + "' has no " + role_name(h.role()) + " part");
     }
     if (find(h.role())) refuse(std::string("a ") + role_name(h.role()) + " participant has already joined");
+    const bool checkpoints = std::find(h.capabilities().begin(), h.capabilities().end(),
+                                       protocol::kCheckpointCapability) != h.capabilities().end();
+    if (!checkpoints && (options_.restart || case_.coupling().has_checkpoint())) {
+      refuse("participant '" + h.name() + "' cannot write checkpoints or restart from them (its Hello lists no \"" +
+             protocol::kCheckpointCapability + "\" capability); " +
+             (options_.restart ? "this run is a restart" : "remove coupling.checkpoint from the case"));
+    }
     const std::string name = h.name().empty() ? in.peer : h.name();
     for (const Peer& p : peers_)
       if (p.name == name)
@@ -173,6 +180,7 @@ void CouplingServer::join() {
     joined.id = in.peer;
     joined.role = h.role();
     joined.name = name;
+    joined.checkpoints = checkpoints;
     peers_.push_back(std::move(joined));
     wire::Envelope reply;
     wire::Welcome& w = *reply.mutable_welcome();
@@ -190,6 +198,13 @@ void CouplingServer::join() {
       }
     }
     w.mutable_region()->set_unbounded(true);
+    if (options_.restart) {
+      // The participants restore their checkpoint of that window and send the
+      // State they sent then, for the region of the Advance before it.
+      w.mutable_restart()->set_window(restart_window_);
+      w.mutable_restart()->set_time(time_);
+      *w.mutable_region() = last_region_[h.role() == wire::PARTICLES ? 0 : 1];
+    }
     w.mutable_window_policy()->set_description(
         std::string("window = min(") + std::to_string(policy_.scale) + " x " +
         (policy_.largest_base ? "largest" : "smallest") + " stable step, contact approach limit, max_window, time left)");
@@ -288,7 +303,18 @@ void CouplingServer::stop_all(const std::string& reason) {
 int CouplingServer::run() {
   started_ = Clock::now();
   last_progress_ = started_ - std::chrono::seconds(1);
+  last_checkpoint_ = started_;
   next_flush_ = case_.output_interval();
+  if (options_.restart) {
+    try {
+      restore_checkpoint();
+    } catch (const std::exception& e) {
+      std::cerr << "coupler: refused restart: " << e.what() << "\n";
+      return protocol::kExitBadInput;
+    }
+    // Said even when quiet: the log must tell a restarted run from a fresh one.
+    std::cerr << "coupler: restarting after window " << restart_window_ << " at t = " << time_ << " s\n";
+  }
   try {
     protocol::ChannelOptions copts;
     copts.heartbeat_interval = ms(case_.coupling().heartbeat_interval());

@@ -24,6 +24,7 @@ struct ServerOptions {
   std::string endpoint;  // overrides the case's coupling.endpoint when not empty
   std::string out_dir = ".";
   bool quiet = false;
+  bool restart = false;  // continue from <out_dir>/checkpoint/coupler.h5 (docs/protocol.md, "Checkpoint and restart")
 };
 
 class CouplingServer {
@@ -41,6 +42,7 @@ class CouplingServer {
     wire::State state;
     std::string summary_json;
     bool lost = false;  // its connection closed: abort_run neither tells it nor waits for it
+    bool checkpoints = false;  // lists the "checkpoint" capability
   };
 
   static const std::vector<std::string>& history_columns();  // coupler_history's, in row order
@@ -68,6 +70,16 @@ class CouplingServer {
   void record_energy();  // from the States just collected, when both sides report an account
   void write_summary(bool ok, const std::string& why) const;
   std::string describe(const Peer& p) const;
+  // Checkpoint and restart (coupling_checkpoint.cpp): whether the window
+  // ending at window_end ends a checkpoint period; the coupler's own state
+  // after that window, once every participant's State (and so its
+  // checkpoint) is in; and that state back, before the participants rejoin.
+  bool checkpoint_due(double window_end) const;
+  void save_checkpoint(std::uint64_t window);
+  void restore_checkpoint();
+  std::string checkpoint_path() const;
+  template <class Visitor>
+  void visit_state(Visitor& v);
 
   cases::Case case_;
   ServerOptions options_;
@@ -117,6 +129,13 @@ class CouplingServer {
   double coupler_seconds_ = 0;          // the coupler's own work per window, contact included
   double loop_seconds_ = 0;             // wall time of the window loop
   std::chrono::steady_clock::time_point started_, last_progress_;
+  // Checkpoints: the regions of the last Advance (particles, surface), which
+  // a restart's Welcome carries; the restored window and the wall time
+  // before the restart (which the summary's wall time includes).
+  wire::Box last_region_[2];
+  std::uint64_t restart_window_ = 0;
+  double wall_before_restart_ = 0;
+  std::chrono::steady_clock::time_point last_checkpoint_;
 };
 
 }  // namespace awj::coupler

@@ -74,6 +74,7 @@ void CouplingServer::run_window() {
   const WindowChoice choice = choose_window(policy_, in);
   const double dt = choice.window;
   apply_support_reactions(sph, dt);  // the last window's planes, over this one
+  const bool checkpoint = checkpoint_due(time_ + dt);
 
   const auto c0 = Clock::now();
   const bool touching = sph && fem && particles_.size() > 0 && !surface_.faces.empty();
@@ -101,6 +102,7 @@ void CouplingServer::run_window() {
     a.set_window(windows_);
     a.set_window_start(time_);
     a.set_window_end(time_ + dt);
+    a.set_checkpoint(checkpoint);
     if (r) {
       forces_to_wire(r->particle_fx, r->particle_fy, r->particle_fz, a);
     } else {
@@ -117,12 +119,14 @@ void CouplingServer::run_window() {
     } else {
       *a.mutable_region() = protocol::bounding_box(surface_.x, surface_.y, surface_.z, margin);
     }
+    last_region_[0] = a.region();
   }
   if (fem) {
     wire::Advance& a = *to_fem.mutable_advance();
     a.set_window(windows_);
     a.set_window_start(time_);
     a.set_window_end(time_ + dt);
+    a.set_checkpoint(checkpoint);
     // The penalty forces and the support reactions.
     forces_to_wire(support_fx_, support_fy_, support_fz_, a);
     if (r) {
@@ -137,6 +141,7 @@ void CouplingServer::run_window() {
     // is inside, so the region must reach one face extent further.
     const double margin = reach + 3 * closing_speed * dt + surface_from_wire_.max_face_extent();
     *a.mutable_region() = protocol::bounding_box(particles_.x, particles_.y, particles_.z, margin);
+    last_region_[1] = a.region();
   }
   for (int i = 0; i < 3; ++i) total[i] = support_force_[i];
   if (r) {
@@ -195,6 +200,10 @@ void CouplingServer::run_window() {
   if (time_ >= next_flush_) {
     history_.flush();
     next_flush_ += case_.output_interval();
+  }
+  if (checkpoint) {
+    history_.flush();  // the files on disk as of the checkpoint
+    save_checkpoint(windows_ - 1);
   }
   write_progress(false);
 }

@@ -1,5 +1,5 @@
 // coupler: runs the coupling of a case's participants over ZeroMQ.
-//   coupler --case FILE [--bind ENDPOINT] [--out DIR] [--check] [--quiet]
+//   coupler --case FILE [--bind ENDPOINT] [--out DIR] [--check] [--quiet] [--restart]
 #include <filesystem>
 #include <iostream>
 
@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   using namespace awj;
   protocol::CommandLine cl(
-      argc, argv, "coupler", "--case FILE [--bind ENDPOINT] [--out DIR] [--check] [--quiet]",
+      argc, argv, "coupler", "--case FILE [--bind ENDPOINT] [--out DIR] [--check] [--quiet] [--restart]",
       "Runs the coupling of a case's participants over ZeroMQ: waits for them to join, then exchanges\n"
       "their interface states and forces window by window (docs/protocol.md). ./run_coupled.sh starts it\n"
       "with the solvers.",
@@ -18,7 +18,9 @@ int main(int argc, char** argv) {
        {"--bind", "ENDPOINT", "where to listen, e.g. tcp://0.0.0.0:5555; default the case's coupling.endpoint"},
        {"--out", "DIR", "output folder (coupler.log, coupler_history.csv, coupler_summary.json); default ."},
        {"--check", "", "check the case and print what it runs (coupled, sph or fem), then exit: 0 accepted, 2 refused"},
-       {"--quiet", "", "no progress line on stderr"}});
+       {"--quiet", "", "no progress line on stderr"},
+       {"--restart", "", "continue the run whose output is in --out from its last checkpoint (coupling.checkpoint; "
+                         "docs/protocol.md, \"Checkpoint and restart\")"}});
   if (!cl.ok()) return cl.exit_code();
   cases::Case c;
   try {
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
   o.endpoint = cl.value("--bind");
   o.out_dir = cl.value("--out", ".");
   o.quiet = cl.flag("--quiet");
+  o.restart = cl.flag("--restart");
   std::filesystem::create_directories(o.out_dir);
   return coupler::CouplingServer(std::move(c), o).run();
 }

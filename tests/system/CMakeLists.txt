@@ -6,7 +6,7 @@ add_executable(system_tests
   stability_test.cpp extreme_values_test.cpp erosion_convergence_test.cpp
   python_rigid_plate_test.cpp python_sphere_stream_test.cpp python_command_line_test.cpp python_participant.cpp
   multi_host_test.cpp link_cut_test.cpp three_host_run.cpp host_process.cpp isolated_hosts.cpp study_scripts_test.cpp
-  run_support.cpp)
+  restart_test.cpp same_results.cpp run_support.cpp)
 target_link_libraries(system_tests PRIVATE protocol_case protocol_transport HDF5::HDF5 GTest::gtest_main)
 target_compile_definitions(system_tests PRIVATE
   AWJ_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AWJ_BIN_DIR="${PROJECT_BINARY_DIR}/bin"

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <thread>
 #include <vector>
 
@@ -139,6 +140,18 @@ TEST(BadInput, SolverAloneRefusesACoupledCase) {
                        source_path("cases/jet_on_plate.textproto"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("this case couples an sph and an fem part; run it with ./run_coupled.sh"), std::string::npos)
+      << r.output;
+}
+
+TEST(BadInput, SolverAloneRefusesACaseAskingForCheckpointsItWouldNotWrite) {
+  const std::string out = fresh_out_dir("bad_input_alone_checkpoint");
+  const std::string text = std::regex_replace(read_text(source_path("cases/bar_on_wall.textproto")),
+                                              std::regex("^fem \\{", std::regex::multiline),
+                                              "coupling { checkpoint { every_windows: 10 } }\nfem {");
+  ASSERT_NE(text.find("checkpoint"), std::string::npos);
+  const Result r = run(std::string("'") + AWJ_BIN_DIR + "/fem_solver' --case " + write_case(out, text) + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("coupling.checkpoint: a solver run alone (--case) writes no checkpoints"), std::string::npos)
       << r.output;
 }
 

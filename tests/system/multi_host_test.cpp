@@ -16,6 +16,7 @@
 #include <utility>
 
 #include "run_support.hpp"
+#include "same_results.hpp"
 #include "three_host_run.hpp"
 
 namespace awj::system_test {
@@ -25,63 +26,9 @@ constexpr int kOneHostPort = 25510, kThreeHostPort = 25511;
 // jet_on_plate shortened to 4 us: the jet strikes the plate after 1 us.
 const char* kEndTime = "4e-6";
 
-bool measured_by_clock(const std::string& name) {
-  return name.ends_with("_s") || name.find("seconds") != std::string::npos || name == "coupling_overhead";
-}
-
 std::string shortened_case() {
   return std::regex_replace(read_text(source_path("cases/jet_on_plate.textproto")),
                             std::regex("^end_time: .*$", std::regex::multiline), std::string("end_time: ") + kEndTime);
-}
-
-// The cells of a CSV file as written, column by column.
-std::map<std::string, std::vector<std::string>> csv_text(const std::string& path) {
-  std::stringstream in(read_text(path));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream head(line);
-  for (std::string n; std::getline(head, n, ',');) names.push_back(n);
-  std::map<std::string, std::vector<std::string>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (std::size_t i = 0; i < names.size() && std::getline(row, cell, ','); ++i) cols[names[i]].push_back(cell);
-  }
-  return cols;
-}
-
-// Every number of a summary JSON as written, after its key, in file order.
-std::vector<std::pair<std::string, std::string>> json_number_text(const std::string& path) {
-  const std::string text = read_text(path);
-  const std::regex entry("\"([A-Za-z0-9_]+)\"\\s*:\\s*(\\[[^\\]\\[{]*\\]|[-+0-9.eE]+)");
-  std::vector<std::pair<std::string, std::string>> out;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry); it != std::sregex_iterator(); ++it) {
-    if (!measured_by_clock((*it)[1].str())) out.emplace_back((*it)[1].str(), (*it)[2].str());
-  }
-  return out;
-}
-
-void expect_same_history(const std::string& one_host, const std::string& three_hosts) {
-  const auto a = csv_text(one_host), b = csv_text(three_hosts);
-  ASSERT_FALSE(a.empty());
-  ASSERT_GT(a.at("time").size(), 10u) << "too few windows to compare";
-  EXPECT_NE(std::set<std::string>(a.at("force_z").begin(), a.at("force_z").end()).size(), 1u)
-      << "no contact force: the comparison would not cover the coupling";
-  for (const auto& [name, cells] : a) {
-    if (measured_by_clock(name)) continue;
-    ASSERT_TRUE(b.count(name)) << name;
-    ASSERT_EQ(cells.size(), b.at(name).size()) << name;
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      ASSERT_EQ(cells[i], b.at(name)[i]) << "coupler_history.csv column " << name << ", window " << i;
-    }
-  }
-}
-
-void expect_same_numbers(const std::string& one_host, const std::string& three_hosts) {
-  const auto a = json_number_text(one_host), b = json_number_text(three_hosts);
-  ASSERT_GT(a.size(), 5u) << one_host;
-  EXPECT_EQ(a, b) << one_host << " and " << three_hosts;
 }
 
 // Every file under `dir` (relative path) must match `own`.

@@ -69,5 +69,24 @@ TEST(PythonRigidPlate, UnderTheSphSolverTheSteadyNormalForceEqualsMomentumFluxRh
   EXPECT_EQ(read_text(out + "/participants/rigid_plate_summary.json"), read_text(out + "/rigid_plate_summary.json"));
 }
 
+// The Python participants do not write checkpoints and say so by leaving
+// the capability out (docs/protocol.md, "Checkpoint and restart"): a case
+// that asks for checkpoints refuses the plate at once, naming why, and the
+// run ends for all instead of dying at its first checkpoint.
+TEST(PythonRigidPlate, ACaseWithCheckpointsRefusesThePlateWhichCannotWriteThem) {
+  const std::string out = fresh_out_dir("python_rigid_plate_checkpoint");
+  const std::string case_file = out + "/jet_on_plate_checkpoints.textproto";
+  std::ofstream(case_file) << std::regex_replace(read_text(source_path("cases/jet_on_plate.textproto")),
+                                                 std::regex("(^|\n)coupling \\{"),
+                                                 "$1coupling {\n  checkpoint { every_windows: 10 }");
+  ASSERT_TRUE(protocol::load_case(case_file).coupling().has_checkpoint());
+  const PythonRun r = run_with_python_participant(case_file, out, 25411, "coupler,sph_solver", "rigid_plate.py");
+  EXPECT_NE(r.coupled.exit_code, 0) << r.coupled.output;
+  EXPECT_NE(r.participant.exit_code, 0) << r.participant.output;
+  const std::string log = read_text(out + "/coupler.log");
+  EXPECT_NE(log.find("cannot write checkpoints"), std::string::npos) << log;
+  EXPECT_NE(r.participant.output.find("checkpoint"), std::string::npos) << r.participant.output;
+}
+
 }  // namespace
 }  // namespace awj::system_test
