@@ -169,7 +169,8 @@ class FluidDynamics {
   const std::vector<double>& shift_y() const { return shift_y_; }
   const std::vector<double>& shift_z() const { return shift_z_; }
   /// The concentration C below which a particle is on the free surface and
-  /// not shifted, and below which it is shifted only tangentially; the
+  /// not shifted, and below which its shift loses the component along
+  /// grad C (which, that being the shift's direction, leaves none); the
   /// largest shift of one step, of h (particle_shifting.cpp).
   static constexpr double kShiftFreeSurface = 0.8, kShiftInterior = 0.95, kMaxShiftPerStep = 0.05;
 

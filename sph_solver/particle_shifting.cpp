@@ -11,11 +11,16 @@
 // viscosity is too low to do it (docs/cases.md, "jet_on_wall").
 //
 // Near a free surface C falls and grad C points into the fluid; shifting
-// along it would spread the fluid outward. As Lind et al. 2012 (sect. 3.3)
-// do, a particle there is shifted only tangentially, and not at all on the
-// surface itself: C_i < 0.8 (the kernel threshold of Chrono::FSI's free
-// surface; on a cubic lattice at h = 1.3 spacings the top layer has 0.77)
-// none; 0.8 <= C_i < 0.95 the component along grad C removed. A
+// along it would spread the fluid outward. Lind et al. 2012 (sect. 3.3)
+// shift a particle there only tangentially, and not at all on the surface
+// itself: C_i < 0.8 (the kernel threshold of Chrono::FSI's free surface; on
+// a cubic lattice at h = 1.3 spacings the top layer has 0.77) none;
+// 0.8 <= C_i < 0.95 the component along grad C removed. With the normal
+// taken from grad C itself, as here, that removes the whole shift (to
+// round-off): in that band a particle is not shifted either. A tangential
+// shift needs a normal from another operator (the renormalised one of
+// delta+-SPH, Sun et al. 2017, J. Comput. Phys. 340); changing it changes
+// every low-viscosity result, and is left to a change that re-measures them. A
 // particle next to the coupled surface (one with a surface plane) is shifted
 // only along its plane: the surface's images are not in C, and the contact
 // must not see particles pushed into it. The shift of one step is at most
