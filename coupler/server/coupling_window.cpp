@@ -197,14 +197,11 @@ void CouplingServer::run_window() {
   compute_seconds_[1] += row[14];
   coupler_seconds_ += row[16];
   loop_seconds_ += row[17];
-  if (time_ >= next_flush_) {
-    history_.flush();
-    next_flush_ += case_.output_interval();
-  }
-  if (checkpoint) {
-    history_.flush();  // the files on disk as of the checkpoint
-    save_checkpoint(windows_ - 1);
-  }
+  // Once per output interval, and at a checkpoint: the files on disk as of it.
+  const bool flush_due = time_ >= next_flush_;
+  if (flush_due) next_flush_ += case_.output_interval();
+  if (flush_due || checkpoint) history_.flush();
+  if (checkpoint) save_checkpoint(windows_ - 1);
   write_progress(false);
 }
 
