@@ -5,12 +5,15 @@ change from one mesh to the next.
 
 Sample runs:
     scripts/mesh_convergence.py                              # awjm_coarse_100MPa, 3 meshes, ratio 1.5
-    scripts/mesh_convergence.py --case cases/awjm_100MPa.textproto --levels 2
+    scripts/mesh_convergence.py --case cases/awjm_100MPa.textproto --first-level -1 --levels 3
+                                          # the default one mesh coarser, as it is, one finer: about 95 minutes
+    scripts/mesh_convergence.py --case cases/awjm_100MPa.textproto --first-level -1 --levels 3 --check
 
-How: mesh k (k = 0 .. levels-1) is the base case with every `cells: N` of its
-fem.mesh axes (`x { ... }`, `y { ... }`, `z { ... }` lines, each with one
-`cells:`) replaced by round(N ratio^k), so a graded axis keeps its size ratio
-and every cell shrinks by about the ratio, and its title by <title>_m<k>. The
+How: mesh k (k = first .. first+levels-1, first = --first-level, default 0)
+is the base case with every `cells: N` of its fem.mesh axes (`x { ... }`,
+`y { ... }`, `z { ... }` lines, each with one `cells:`) replaced by
+round(N ratio^k), so a graded axis keeps its size ratio and every cell
+shrinks by about the ratio (k < 0 coarsens), and its title by <title>_m<k>. The
 runs go one after the other through ./run_coupled.sh into OUT/runs/<title>/
 (AWJ_BIN_DIR as for run_coupled.sh). From each fem_solver_summary.json: the
 depth of penetration on the axis, the mean depth over the jet's footprint
@@ -24,7 +27,12 @@ three, p = ln(|f1 - f0| / |f2 - f1|) / ln(ratio) (Roache 1998, "Verification
 and Validation in Computational Science and Engineering", ch. 5), where the
 changes have one sign; "oscillating" where they do not.
 
-Exit code: 0 all runs done, 1 a run failed, 2 a bad argument or base case.
+--check runs nothing: it writes each mesh's case to OUT/cases/ and has
+`coupler --check` (from AWJ_BIN_DIR, default build/bin) accept it, printing
+each one's cells per axis.
+
+Exit code: 0 all runs done (or, with --check, every case accepted), 1 a run
+failed, 2 a bad argument or base case, or a case the checker refuses.
 """
 
 import argparse
@@ -47,6 +55,9 @@ def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--case", default="cases/awjm_coarse_100MPa.textproto", help="base case (default %(default)s)")
     p.add_argument("--levels", type=int, default=3, help="number of meshes, >= 2 (default %(default)s)")
+    p.add_argument("--first-level", type=int, default=0,
+                   help="the coarsest mesh's level k, cells N ratio^k; < 0 coarsens the base case (default %(default)s)")
+    p.add_argument("--check", action="store_true", help="write and check every mesh's case, run nothing")
     p.add_argument("--ratio", type=float, default=1.5, help="refinement ratio per level, > 1 (default %(default)s)")
     p.add_argument("--out", default="out/mesh_convergence", help="output folder (default %(default)s)")
     args = p.parse_args(argv)
@@ -57,6 +68,10 @@ def parse_args(argv):
     return args
 
 
+def refined_cells(cells, level, ratio):
+    return max(1, round(cells * ratio ** level))
+
+
 def refined_case(text, level, ratio, path):
     """The base case text with its fem.mesh cells and title changed for `level`."""
     lines, found = [], 0
@@ -64,7 +79,7 @@ def refined_case(text, level, ratio, path):
         m = AXIS_LINE.match(line)
         if m:
             found += 1
-            line = f"{m.group(1)}{max(1, round(int(m.group(2)) * ratio ** level))}{m.group(3)}"
+            line = f"{m.group(1)}{refined_cells(int(m.group(2)), level, ratio)}{m.group(3)}"
         lines.append(line)
     if found == 0:
         raise SystemExit(f"mesh_convergence.py: {path}: no 'x|y|z {{ ... cells: N ... }}' line in a fem mesh; "
@@ -85,6 +100,25 @@ def observed_order(values, ratio):
     return f"{math.log(abs(d1) / abs(d2)) / math.log(ratio):.2f}"
 
 
+def check_cases(text, levels, args, out):
+    """Writes each mesh's case and has the coupler's checker accept it; 2 when one is refused."""
+    coupler = os.path.join(os.environ.get("AWJ_BIN_DIR", os.path.join(ROOT, "build", "bin")), "coupler")
+    refused = 0
+    for level in levels:
+        name, case = refined_case(text, level, args.ratio, args.case)
+        path = os.path.join(out, "cases", name + ".textproto")
+        with open(path, "w") as f:
+            f.write(case)
+        cells = " x ".join(m.group(2) for m in map(AXIS_LINE.match, case.splitlines()) if m)
+        r = subprocess.run([coupler, "--check", "--case", path], capture_output=True, text=True)
+        if r.returncode == 0:
+            print(f"{name}: cells {cells}: accepted")
+        else:
+            refused += 1
+            print(f"{name}: cells {cells}: refused: {(r.stdout + r.stderr).strip().splitlines()[-1]}")
+    return 2 if refused else 0
+
+
 def main(argv):
     args = parse_args(argv)
     base_path = os.path.join(ROOT, args.case) if not os.path.isabs(args.case) else args.case
@@ -95,15 +129,26 @@ def main(argv):
         return 2
     out = os.path.abspath(args.out)
     os.makedirs(os.path.join(out, "cases"), exist_ok=True)
+    levels = range(args.first_level, args.first_level + args.levels)
+    base_cells = [int(m.group(2)) for m in map(AXIS_LINE.match, text.splitlines()) if m]
+    meshes = [tuple(refined_cells(n, k, args.ratio) for n in base_cells) for k in levels]
+    for k, (coarse, fine) in zip(levels, zip(meshes, meshes[1:])):
+        if coarse == fine:
+            print(f"mesh_convergence.py: --first-level {args.first_level} --ratio {args.ratio}: levels {k} and "
+                  f"{k + 1} give the same cells, {' x '.join(map(str, fine))}; coarsen less or raise the ratio",
+                  file=sys.stderr)
+            return 2
+    if args.check:
+        return check_cases(text, levels, args, out)
     rows = []
-    for level in range(args.levels):
+    for index, level in enumerate(levels):
         name, case = refined_case(text, level, args.ratio, args.case)
         case_path = os.path.join(out, "cases", name + ".textproto")
         with open(case_path, "w") as f:
             f.write(case)
         run_dir = os.path.join(out, "runs", name)
         result = subprocess.run([os.path.join(ROOT, "run_coupled.sh"), case_path, "--out", run_dir,
-                                 "--bind", f"tcp://127.0.0.1:{24100 + level}"],
+                                 "--bind", f"tcp://127.0.0.1:{24100 + index}"],
                                 capture_output=True, text=True)
         if result.returncode != 0:
             print(f"mesh_convergence.py: {name} failed (exit {result.returncode}):\n{result.stdout[-2000:]}"
