@@ -4,8 +4,9 @@
 # (fem.mixed_time_integration, sph.numerics.ballistic_skip) and with every one
 # off, one after the other on this machine; prints both wall times, their
 # ratio, and the difference in depth, eroded volume, plastic work and energy
-# residual. Not a test (about 15 minutes on 2 cores); docs/performance.md
-# has its last table.
+# residual. Not a test (about an hour on 2 cores, the default case's two
+# runs 26 minutes each; awjm_100MPa_viscous takes 6); docs/performance.md
+# has its last tables.
 #   scripts/bench_awjm.sh [--out DIR] [CASE ...]   default cases: awjm_100MPa awjm_paper_mesh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,7 +15,7 @@ cases=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --out) [[ -n ${2:-} ]] || { echo "bench_awjm.sh: --out needs a directory" >&2; exit 2; }; out=$2; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "bench_awjm.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) cases+=("$1"); shift ;;
   esac
