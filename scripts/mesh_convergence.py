@@ -68,26 +68,37 @@ def parse_args(argv):
     return args
 
 
+def bad_base_case(why):
+    """Exit code 2 for a base case the study cannot edit."""
+    print(f"mesh_convergence.py: {why}", file=sys.stderr)
+    raise SystemExit(2)
+
+
+def axis_cells(text, path):
+    """The cell counts of the base case's fem.mesh axes, in the order they stand."""
+    cells = [int(m.group(2)) for m in map(AXIS_LINE.match, text.splitlines()) if m]
+    if not cells:
+        bad_base_case(f"{path}: no 'x|y|z {{ ... cells: N ... }}' line in a fem mesh; "
+                      "the study refines a box mesh (fem.mesh)")
+    return cells
+
+
 def refined_cells(cells, level, ratio):
     return max(1, round(cells * ratio ** level))
 
 
 def refined_case(text, level, ratio, path):
-    """The base case text with its fem.mesh cells and title changed for `level`."""
-    lines, found = [], 0
+    """The base case text (with fem.mesh axes, axis_cells) with its cells and title changed for `level`."""
+    lines = []
     for line in text.splitlines():
         m = AXIS_LINE.match(line)
         if m:
-            found += 1
             line = f"{m.group(1)}{refined_cells(int(m.group(2)), level, ratio)}{m.group(3)}"
         lines.append(line)
-    if found == 0:
-        raise SystemExit(f"mesh_convergence.py: {path}: no 'x|y|z {{ ... cells: N ... }}' line in a fem mesh; "
-                         "the study refines a box mesh (fem.mesh)")
     out = "\n".join(lines) + "\n"
     title = re.search(r'^title:\s*"([^"]*)"', out, re.M)
     if not title:
-        raise SystemExit(f"mesh_convergence.py: {path}: no 'title: \"...\"' line")
+        bad_base_case(f"{path}: no 'title: \"...\"' line")
     name = f"{title.group(1)}_m{level}"
     return name, out.replace(title.group(0), f'title: "{name}"', 1)
 
@@ -100,16 +111,16 @@ def observed_order(values, ratio):
     return f"{math.log(abs(d1) / abs(d2)) / math.log(ratio):.2f}"
 
 
-def check_cases(text, levels, args, out):
+def check_cases(text, levels, meshes, args, out):
     """Writes each mesh's case and has the coupler's checker accept it; 2 when one is refused."""
     coupler = os.path.join(os.environ.get("AWJ_BIN_DIR", os.path.join(ROOT, "build", "bin")), "coupler")
     refused = 0
-    for level in levels:
+    for level, mesh in zip(levels, meshes):
         name, case = refined_case(text, level, args.ratio, args.case)
         path = os.path.join(out, "cases", name + ".textproto")
         with open(path, "w") as f:
             f.write(case)
-        cells = " x ".join(m.group(2) for m in map(AXIS_LINE.match, case.splitlines()) if m)
+        cells = " x ".join(map(str, mesh))
         r = subprocess.run([coupler, "--check", "--case", path], capture_output=True, text=True)
         if r.returncode == 0:
             print(f"{name}: cells {cells}: accepted")
@@ -130,8 +141,7 @@ def main(argv):
     out = os.path.abspath(args.out)
     os.makedirs(os.path.join(out, "cases"), exist_ok=True)
     levels = range(args.first_level, args.first_level + args.levels)
-    base_cells = [int(m.group(2)) for m in map(AXIS_LINE.match, text.splitlines()) if m]
-    meshes = [tuple(refined_cells(n, k, args.ratio) for n in base_cells) for k in levels]
+    meshes = [tuple(refined_cells(n, k, args.ratio) for n in axis_cells(text, args.case)) for k in levels]
     for k, (coarse, fine) in zip(levels, zip(meshes, meshes[1:])):
         if coarse == fine:
             print(f"mesh_convergence.py: --first-level {args.first_level} --ratio {args.ratio}: levels {k} and "
@@ -139,7 +149,7 @@ def main(argv):
                   file=sys.stderr)
             return 2
     if args.check:
-        return check_cases(text, levels, args, out)
+        return check_cases(text, levels, meshes, args, out)
     rows = []
     for index, level in enumerate(levels):
         name, case = refined_case(text, level, args.ratio, args.case)
