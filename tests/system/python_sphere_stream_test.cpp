@@ -25,7 +25,7 @@ constexpr double kRelativeTolerance = 1e-12;
 
 TEST(PythonSphereStream, AgainstTheFemSolverTheImpulseTheSpheresLostIsTheImpulseThePlateReceived) {
   const std::string out = fresh_out_dir("python_sphere_stream");
-  const PythonRun r = run_with_python_participant(source_path("cases/free_jet_momentum.textproto"), out, 25411,
+  const PythonRun r = run_with_python_participant(source_path("cases/free_jet_momentum.textproto"), out, 25412,
                                                   "coupler,fem_solver", "sphere_stream.py");
   ASSERT_EQ(r.coupled.exit_code, 0) << r.coupled.output << r.participant.output;
   ASSERT_EQ(r.participant.exit_code, 0) << r.participant.output;

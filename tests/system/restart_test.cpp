@@ -29,7 +29,12 @@
 namespace awj::system_test {
 namespace {
 
-constexpr int kReferencePort = 25520, kRestartPort = 25521;
+// Each test its own ports: CTest runs the tests of this file side by side.
+struct Ports {
+  int whole, restart;
+};
+constexpr Ports kOneThreadPorts{25520, 25521}, kDefaultThreadsPorts{25522, 25523};
+constexpr int kRefusedPort = 25524;
 const char* kOneThread = "COUPLER_THREADS=1 SPH_THREADS=1 FEM_THREADS=1 ";
 
 // The mesh study to 6 us, with a checkpoint every 50 windows (of about 8 ns).
@@ -75,9 +80,9 @@ long long history_rows(const std::string& out) {
 // Starts run_coupled.sh in the background and SIGKILLs it and the three
 // programs once the run is past `percent` and its history on disk holds
 // windows after its last checkpoint (which the restart must take back).
-void run_and_kill(const std::string& case_file, const std::string& out, double percent) {
+void run_and_kill(const std::string& case_file, const std::string& out, double percent, int port) {
   const Result started = run(std::string(kOneThread) + "setsid " + source_path("run_coupled.sh") + " " + case_file +
-                             " --out " + out + " --bind tcp://127.0.0.1:" + std::to_string(kRestartPort) + " > " +
+                              " --out " + out + " --bind tcp://127.0.0.1:" + std::to_string(port) + " > " +
                              out + "/first_part.log 2>&1 & echo $! > " + out + "/script.pid");
   ASSERT_EQ(started.exit_code, 0) << started.output;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
@@ -106,15 +111,15 @@ std::string run_whole(const std::string& threads, const std::string& name, int p
 }
 
 // The case killed past half its windows and restarted, in a fresh folder `name`.
-std::string run_killed_and_restarted(const std::string& threads, const std::string& name) {
+std::string run_killed_and_restarted(const std::string& threads, const std::string& name, int port) {
   const std::string out = fresh_out_dir(name);
   const std::string case_file = write_case(out, restart_case());
-  run_and_kill(case_file, out, 50);
+  run_and_kill(case_file, out, 50, port);
   EXPECT_FALSE(std::filesystem::exists(out + "/coupler_summary.json")) << "the run ended before it was killed";
   std::printf("killed with %lld windows in the history on disk, the last checkpoint after window %lld\n",
               history_rows(out), checkpoint_window(out));
   const Result resumed = run(threads + source_path("run_coupled.sh") + " " + case_file + " --restart " + out +
-                             " --bind tcp://127.0.0.1:" + std::to_string(kRestartPort));
+                             " --bind tcp://127.0.0.1:" + std::to_string(port));
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(read_text(out + "/coupler.log").find("restarting after window"), std::string::npos);
   return out;
@@ -143,10 +148,10 @@ void expect_same_files(const std::string& ref, const std::string& out) {
 }
 
 TEST(Restart, ARunKilledAfterHalfItsWindowsAndRestartedFromItsCheckpointEndsBitIdenticalToTheUninterruptedRun) {
-  const std::string ref = run_whole(kOneThread, "restart/uninterrupted", kReferencePort);
+  const std::string ref = run_whole(kOneThread, "restart/uninterrupted", kOneThreadPorts.whole);
   ASSERT_GT(json_number(ref, "fem_solver_summary.json", "eroded_elements"), 0)
       << "nothing eroded: the comparison would not cover the erosion";
-  const std::string out = run_killed_and_restarted(kOneThread, "restart/killed");
+  const std::string out = run_killed_and_restarted(kOneThread, "restart/killed", kOneThreadPorts.restart);
   expect_same_files(ref, out);
 }
 
@@ -159,30 +164,31 @@ TEST(Restart, ARunKilledAfterHalfItsWindowsAndRestartedFromItsCheckpointEndsBitI
 // round-off, which SPH amplifies: no run can then be compared bit for bit,
 // and the test says so and leaves the proof to the one-thread test.
 TEST(Restart, WithTheDefaultThreadsARestartIsBitIdenticalWhereverTheUninterruptedRunIsReproducible) {
-  const std::string first = run_whole("", "restart/default_threads_1", kReferencePort);
-  const std::string second = run_whole("", "restart/default_threads_2", kReferencePort);
+  const std::string first = run_whole("", "restart/default_threads_1", kDefaultThreadsPorts.whole);
+  const std::string second = run_whole("", "restart/default_threads_2", kDefaultThreadsPorts.whole);
   if (!same_table(first + "/coupler_history.csv", second + "/coupler_history.csv"))
     GTEST_SKIP() << "two uninterrupted runs with this machine's default threads differ at round-off (sums in an "
                     "order that changes from run to run); the one-thread test proves the restart";
-  const std::string out = run_killed_and_restarted("", "restart/default_threads_killed");
+  const std::string out = run_killed_and_restarted("", "restart/default_threads_killed", kDefaultThreadsPorts.restart);
   expect_same_files(first, out);
 }
 
 TEST(Restart, ARestartWithAnotherCaseOrWithoutACheckpointIsRefusedWithExit2) {
   const std::string out = fresh_out_dir("restart/refused");
   const std::string case_file = write_case(out, restart_case());
-  const Result none = run(source_path("run_coupled.sh") + " " + case_file + " --restart " + out);
+  const Result none = run(source_path("run_coupled.sh") + " " + case_file + " --restart " + out +
+                          " --bind tcp://127.0.0.1:" + std::to_string(kRefusedPort));
   EXPECT_EQ(none.exit_code, 2) << none.output;
   EXPECT_NE(none.output.find("no checkpoint"), std::string::npos) << none.output;
 
   // A checkpoint of the case as it was, and the case changed since.
   std::filesystem::create_directories(out + "/checkpoint");
-  run_and_kill(case_file, out, 10);
+  run_and_kill(case_file, out, 10, kRefusedPort);
   const std::string changed = write_case(fresh_out_dir("restart/changed"),
                                          std::regex_replace(restart_case(), std::regex("pump_pressure: 100e6"),
                                                             "pump_pressure: 120e6"));
   const Result other = run(source_path("run_coupled.sh") + " " + changed + " --restart " + out + " --bind tcp://127.0.0.1:" +
-                           std::to_string(kRestartPort));
+                           std::to_string(kRefusedPort));
   EXPECT_EQ(other.exit_code, 2) << other.output;
   EXPECT_NE(read_text(out + "/coupler.log").find("another case"), std::string::npos) << read_text(out + "/coupler.log");
 }
