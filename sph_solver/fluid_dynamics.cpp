@@ -258,7 +258,7 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
     // factors that depend on the wall particle alone: m_w = rho_w V_w, p_w / rho_w^2.
     WallSlots& ws = wall_slots_;
     const std::size_t nw = walls->size();
-    for (std::vector<double>* field : {&ws.h, &ws.mass, &ws.p_over_rho2, &ws.rho}) field->resize(nw);
+    for (std::vector<double>* field : {&ws.h, &ws.mass, &ws.p_over_rho2, &ws.rho, &ws.volume}) field->resize(nw);
     ws.wall.resize(nw); ws.no_slip.resize(nw);
     const std::uint32_t* wall_sorted = wall_grid->sorted_particles();
 #pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(nw) >= kMinParallelParticles)
@@ -269,6 +269,7 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
       ws.rho[k] = rhow;
       ws.mass[k] = rhow * walls->volume[w];
       ws.p_over_rho2[k] = walls->p[w] / (rhow * rhow);
+      ws.volume[k] = walls->volume[w];
       ws.wall[k] = walls->wall[w];
       ws.no_slip[k] = walls->no_slip[w];
     }
@@ -279,6 +280,19 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
   const double* wall_pr = wall_slots_.p_over_rho2.data();
   const std::uint16_t* wall_index = wall_slots_.wall.data();
   const std::uint8_t* wall_no_slip = wall_slots_.no_slip.data();
+  const double* wall_volume = wall_slots_.volume.data();
+
+  // Particle shifting's concentration, C_i and grad C_i, summed here over
+  // the rates' own neighbour lists (particle_shifting.cpp takes the shift
+  // from them): a second pass over the neighbours was a third of the
+  // solver's time on the default AWJM case.
+  const bool concentration = numerics_.shifting > 0.0;
+  for (std::vector<double>* field : {&concentration_, &concentration_gx_, &concentration_gy_, &concentration_gz_})
+    field->assign(concentration ? n : 0, 0.0);
+  double* c_out = concentration_.data();
+  double* cgx_out = concentration_gx_.data();
+  double* cgy_out = concentration_gy_.data();
+  double* cgz_out = concentration_gz_.data();
 
   const int threads = omp_get_max_threads();
   wall_force_.assign(3 * wall_count, 0.0);
@@ -314,9 +328,10 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
     const double hi = h[a], rhoi = rho[a], ci = c[a], pri = p_over_rho2[a];
     // A grain: its rates are compute_grain_forces'. A ballistic particle:
     // its pair terms are zero (within the tolerance).
-    if (!(mass[a] > 0.0) || (ballistic && ballistic[i])) {
+    const bool skipped = ballistic && ballistic[i];
+    if (!(mass[a] > 0.0) || skipped) {
       ax[i] = ay[i] = az[i] = drho_dt[i] = de_dt[i] = max_abs_mu[i] = 0.0;
-      continue;
+      if (!skipped || !concentration) continue;
     }
     // Candidates are pre-filtered at the largest support radius; the pair
     // terms of each chunk of them are one vector loop (fluid_pair_terms.cpp),
@@ -326,9 +341,19 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
                                 alpha, beta, eta2, diffuse ? delta * c0[static_cast<std::size_t>(material[a])] : 0.0,
                                 numerics_.scheme == Numerics::Scheme::Riemann, s.slope[a]};
     PairSums sums;
+    ConcentrationSums near;
     for_each_near_list(grid, xi, yi, zi, max_reach, a, list, [&](const NearList& l, std::uint32_t m) {
-      add_fluid_pair_terms(numerics_.kernel, uniform, h_fluid_max, fields, particle, l.slot, m, sums);
+      if (skipped)
+        add_concentration_terms(numerics_.kernel, uniform, h_fluid_max, fields, particle, l.slot, m, near);
+      else
+        add_fluid_pair_terms(numerics_.kernel, uniform, h_fluid_max, fields, particle, l.slot, m, sums,
+                             concentration ? &near : nullptr);
     });
+    if (concentration) near.c += volume[a] * KernelT::value(0.0, hi);  // i's own share
+    if (skipped) {  // no wall is near a ballistic particle (ballistic_skip.cpp)
+      c_out[i] = near.c; cgx_out[i] = near.gx; cgy_out[i] = near.gy; cgz_out[i] = near.gz;
+      continue;
+    }
     double axi = sums.ax, ayi = sums.ay, azi = sums.az, divergence = sums.divergence, dei = sums.de;
     double mu_max = sums.mu_max;
     const double drhoi = sums.diffusion;
@@ -364,7 +389,16 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
         wf[3] -= mass_i * de_w;
         divergence += (mw / rhow) * f * v_dot_r;  // V_w, continuity as above
         dei += de_w;
+        if (concentration) {
+          // A wall's dummies count as water (particle_shifting.cpp).
+          const double vw = wall_volume[w];
+          near.c += vw * KernelT::value(r, hiw);
+          near.gx += vw * f * dx; near.gy += vw * f * dy; near.gz += vw * f * dz;
+        }
       });
+    }
+    if (concentration) {
+      c_out[i] = near.c; cgx_out[i] = near.gx; cgy_out[i] = near.gy; cgz_out[i] = near.gz;
     }
 
     ax[i] = axi; ay[i] = ayi; az[i] = azi;

@@ -161,10 +161,10 @@ class FluidDynamics {
 
   /// Fills shift_{x,y,z}() with the particle shift of a step dt
   /// (particle_shifting.cpp; zero when numerics.shifting = 0), from the
-  /// positions the grid was built on, the walls' dummy particles (may be
-  /// null) and the coupled surface's planes; same grid requirement as above.
-  void compute_particle_shift(const Particles& particles, const NeighbourGrid& grid, const WallParticles* walls,
-                              const NeighbourGrid* wall_grid, const SurfacePlanes& planes, double dt);
+  /// particle concentration that the last compute_rates summed (over the
+  /// water and the walls' dummy particles at the positions of that call),
+  /// the particles' velocity and h now, and the coupled surface's planes.
+  void compute_particle_shift(const Particles& particles, const SurfacePlanes& planes, double dt);
   const std::vector<double>& shift_x() const { return shift_x_; }
   const std::vector<double>& shift_y() const { return shift_y_; }
   const std::vector<double>& shift_z() const { return shift_z_; }
@@ -191,9 +191,6 @@ class FluidDynamics {
   void compute_xsph_with(const Particles& particles, const NeighbourGrid& grid);
   template <class KernelT>
   void compute_grain_forces_with(Particles& particles, const NeighbourGrid& grid);
-  template <class KernelT>
-  void compute_particle_shift_with(const Particles& particles, const NeighbourGrid& grid, const WallParticles* walls,
-                                   const NeighbourGrid* wall_grid, const SurfacePlanes& planes, double dt);
   // Fills ballistic_ from the gathered slot fields (ballistic_skip.cpp).
   void mark_ballistic(const NeighbourGrid& grid, const NeighbourGrid* wall_grid, double reach, double wall_reach);
   bool skips(std::size_t i) const { return i < ballistic_.size() && ballistic_[i]; }
@@ -205,9 +202,8 @@ class FluidDynamics {
   std::vector<double> slope_;  // per material
   std::vector<double> xsph_dvx_, xsph_dvy_, xsph_dvz_;
   std::vector<double> shift_x_, shift_y_, shift_z_;
-  // The shift's fluid fields in the grid's slot order (particle_shifting.cpp).
-  std::vector<double> shift_volume_, shift_h_;
-  std::vector<std::uint8_t> shift_grain_;
+  // C_i and grad C_i of the last compute_rates, by particle (empty without shifting).
+  std::vector<double> concentration_, concentration_gx_, concentration_gy_, concentration_gz_;
   std::vector<double> max_abs_mu_;
   std::vector<unsigned char> ballistic_;
   std::size_t ballistic_count_ = 0;
@@ -226,7 +222,7 @@ class FluidDynamics {
     std::vector<double> material;  // the material index, as the pair loop gathers it
   };
   struct WallSlots {
-    std::vector<double> h, mass, p_over_rho2, rho;  // mass = rho_w V_w
+    std::vector<double> h, mass, p_over_rho2, rho, volume;  // mass = rho_w V_w
     std::vector<std::uint16_t> wall;
     std::vector<std::uint8_t> no_slip;
   };

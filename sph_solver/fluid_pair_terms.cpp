@@ -38,6 +38,15 @@ struct CubicSplineLanes {
     const double outer = -0.75 * s * t * t / q;
     return q < 1.0 ? inner : outer;
   }
+  // W itself, sigma = 1/(pi h^3): sigma (1 - 3/2 q^2 + 3/4 q^3) for q < 1,
+  // sigma/4 (2 - q)^3 for 1 <= q < 2.
+  static double value_scale(double inverse_h) { return inverse_h * inverse_h * inverse_h / std::numbers::pi; }
+  static double value(double q, double sigma) {
+    const double t = std::max(2.0 - q, 0.0);
+    const double inner = sigma * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double outer = 0.25 * sigma * t * t * t;
+    return q < 1.0 ? inner : outer;
+  }
 };
 
 struct WendlandC2Lanes {
@@ -51,12 +60,22 @@ struct WendlandC2Lanes {
     const double t = std::max(1.0 - 0.5 * q, 0.0);
     return -5.0 * s * t * t * t;
   }
+  // W itself, sigma = 21/(16 pi h^3): sigma (1 - q/2)^4 (2 q + 1) for q < 2.
+  static double value_scale(double inverse_h) {
+    return inverse_h * inverse_h * inverse_h * (21.0 / (16.0 * std::numbers::pi));
+  }
+  static double value(double q, double sigma) {
+    const double t = std::max(1.0 - 0.5 * q, 0.0);
+    const double t2 = t * t;
+    return sigma * t2 * t2 * (2.0 * q + 1.0);
+  }
 };
 
-template <class Lanes, bool uniform, bool riemann>
+template <class Lanes, bool uniform, bool riemann, bool with_concentration>
 inline __attribute__((always_inline)) void pair_terms(double h_uniform, const FluidPairFields& f,
                                                       const PairParticle& i, const std::uint32_t* slots,
-                                                      std::uint32_t n, PairSums& sums) {
+                                                      std::uint32_t n, PairSums& sums,
+                                                      ConcentrationSums* concentration) {
   // Local restrict pointers: with f.x[j] and so on in the loop instead, the
   // 36-step benchmark of docs/performance.md runs about 10 % slower.
   const double* __restrict x = f.x;
@@ -76,10 +95,12 @@ inline __attribute__((always_inline)) void pair_terms(double h_uniform, const Fl
   const double hi = i.h, rhoi = i.rho, ci = i.c, pri = i.p_over_rho2, mi = i.material;
   const double alpha = i.alpha, beta = i.beta, eta2 = i.eta2, delta_c0 = i.delta_c0;
   const double inverse_h_uniform = 1.0 / h_uniform;
-  const double s_uniform = Lanes::scale(inverse_h_uniform);
+  const double s_uniform = Lanes::scale(inverse_h_uniform), sigma_uniform = Lanes::value_scale(inverse_h_uniform);
   double sum_ax = 0.0, sum_ay = 0.0, sum_az = 0.0, sum_divergence = 0.0, sum_diffusion = 0.0, sum_de = 0.0;
   double largest_mu = 0.0;
-#pragma omp simd reduction(+ : sum_ax, sum_ay, sum_az, sum_divergence, sum_diffusion, sum_de) reduction(max : largest_mu)
+  double sum_c = 0.0, sum_cx = 0.0, sum_cy = 0.0, sum_cz = 0.0;
+#pragma omp simd reduction(+ : sum_ax, sum_ay, sum_az, sum_divergence, sum_diffusion, sum_de, sum_c, sum_cx, sum_cy, \
+                               sum_cz) reduction(max : largest_mu)
   for (std::uint32_t k = 0; k < n; ++k) {
     const std::uint32_t j = slots[k];
     // dx = x_i - x_j is antisymmetric and r2 symmetric, bitwise.
@@ -145,6 +166,21 @@ inline __attribute__((always_inline)) void pair_terms(double h_uniform, const Fl
     sum_diffusion += material[j] == mi ? diffusion : 0.0;
     // Energy, Monaghan 1992 sect. 3-4: 1/2 sum m_j (..+Pi_ij) v_ij.gradW_ij.
     sum_de += 0.5 * mj * work_ij;
+    if constexpr (with_concentration) {
+      // Particle shifting's C and grad C, as concentration_terms below takes them.
+      const double sigma = uniform ? sigma_uniform : Lanes::value_scale(inverse_h);
+      sum_c += vj * Lanes::value(q, sigma);
+      const double g = vj * fk;
+      sum_cx += g * dx;
+      sum_cy += g * dy;
+      sum_cz += g * dz;
+    }
+  }
+  if constexpr (with_concentration) {
+    concentration->c += sum_c;
+    concentration->gx += sum_cx;
+    concentration->gy += sum_cy;
+    concentration->gz += sum_cz;
   }
   sums.ax += sum_ax;
   sums.ay += sum_ay;
@@ -155,15 +191,74 @@ inline __attribute__((always_inline)) void pair_terms(double h_uniform, const Fl
   sums.mu_max = std::max(sums.mu_max, largest_mu);
 }
 
+template <class Lanes, bool uniform>
+inline __attribute__((always_inline)) void concentration_terms(double h_uniform, const FluidPairFields& f,
+                                                               const PairParticle& i, const std::uint32_t* slots,
+                                                               std::uint32_t n, ConcentrationSums& sums) {
+  const double* __restrict x = f.x;
+  const double* __restrict y = f.y;
+  const double* __restrict z = f.z;
+  const double* __restrict h = f.h;
+  const double* __restrict volume = f.volume;
+  const double xi = i.x, yi = i.y, zi = i.z, hi = i.h;
+  const double inverse_h_uniform = 1.0 / h_uniform;
+  const double s_uniform = Lanes::scale(inverse_h_uniform), sigma_uniform = Lanes::value_scale(inverse_h_uniform);
+  double sum_c = 0.0, sum_gx = 0.0, sum_gy = 0.0, sum_gz = 0.0;
+#pragma omp simd reduction(+ : sum_c, sum_gx, sum_gy, sum_gz)
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t j = slots[k];
+    const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double hij = uniform ? h_uniform : 0.5 * (hi + h[j]);
+    const double inverse_h = uniform ? inverse_h_uniform : 1.0 / hij;
+    const double s = uniform ? s_uniform : Lanes::scale(inverse_h);
+    const double sigma = uniform ? sigma_uniform : Lanes::value_scale(inverse_h);
+    const double q = std::sqrt(r2) * inverse_h;
+    // V_j W_ij and V_j grad W_ij; both zero beyond the pair's support, and
+    // for a grain (V_j = 0). The same arithmetic as in pair_terms.
+    const double vj = volume[j];
+    sum_c += vj * Lanes::value(q, sigma);
+    const double g = vj * Lanes::gradient_factor(q, s);
+    sum_gx += g * dx;
+    sum_gy += g * dy;
+    sum_gz += g * dz;
+  }
+  sums.c += sum_c;
+  sums.gx += sum_gx;
+  sums.gy += sum_gy;
+  sums.gz += sum_gz;
+}
+
 }  // namespace
 
 AWJ_PAIR_CLONES
+void add_concentration_terms(Numerics::Kernel kernel, bool uniform_h, double h_uniform, const FluidPairFields& fields,
+                             const PairParticle& i, const std::uint32_t* slots, std::uint32_t n,
+                             ConcentrationSums& sums) {
+  auto run = [&](auto lanes) {
+    using Lanes = decltype(lanes);
+    if (uniform_h) concentration_terms<Lanes, true>(h_uniform, fields, i, slots, n, sums);
+    else concentration_terms<Lanes, false>(h_uniform, fields, i, slots, n, sums);
+  };
+  if (kernel == Numerics::Kernel::WendlandC2) run(WendlandC2Lanes{});
+  else run(CubicSplineLanes{});
+}
+
+AWJ_PAIR_CLONES
 void add_fluid_pair_terms(Numerics::Kernel kernel, bool uniform_h, double h_uniform, const FluidPairFields& fields,
-                          const PairParticle& i, const std::uint32_t* slots, std::uint32_t n, PairSums& sums) {
+                          const PairParticle& i, const std::uint32_t* slots, std::uint32_t n, PairSums& sums,
+                          ConcentrationSums* concentration) {
   auto run = [&](auto lanes, auto riemann) {
     using Lanes = decltype(lanes);
-    if (uniform_h) pair_terms<Lanes, true, decltype(riemann)::value>(h_uniform, fields, i, slots, n, sums);
-    else pair_terms<Lanes, false, decltype(riemann)::value>(h_uniform, fields, i, slots, n, sums);
+    constexpr bool r = decltype(riemann)::value;
+    if (concentration) {
+      if (uniform_h) pair_terms<Lanes, true, r, true>(h_uniform, fields, i, slots, n, sums, concentration);
+      else pair_terms<Lanes, false, r, true>(h_uniform, fields, i, slots, n, sums, concentration);
+    } else if (uniform_h) {
+      pair_terms<Lanes, true, r, false>(h_uniform, fields, i, slots, n, sums, nullptr);
+    } else {
+      pair_terms<Lanes, false, r, false>(h_uniform, fields, i, slots, n, sums, nullptr);
+    }
   };
   const bool wendland = kernel == Numerics::Kernel::WendlandC2;
   if (wendland && i.riemann) run(WendlandC2Lanes{}, std::true_type{});

@@ -35,6 +35,13 @@ struct PairSums {
   double mu_max = 0.0;                   ///< max_j |mu_ij|
 };
 
+/// The particle concentration of particle shifting (particle_shifting.cpp)
+/// over one chunk of neighbours: C_i = sum_j V_j W_ij, grad C_i = sum_j V_j
+/// grad_i W_ij, the particle itself not included.
+struct ConcentrationSums {
+  double c = 0.0, gx = 0.0, gy = 0.0, gz = 0.0;
+};
+
 /// Adds the terms of the pairs (i, slots[k]), k < n, to sums: the equations
 /// of fluid_dynamics.hpp (Monaghan 1992 momentum and energy with Pi_ij,
 /// Monaghan 2005 continuity, Molteni & Colagrossi 2009 delta-SPH between
@@ -42,8 +49,20 @@ struct PairSums {
 /// fluid_dynamics.hpp). Every slot must be within the support radius
 /// of the largest h; a pair beyond its own support 2 h_ij adds exactly zero.
 /// uniform_h: every particle has h = h_uniform, so h_ij = h_uniform and its
-/// factors are computed once (then fields.h is not read).
+/// factors are computed once (then fields.h is not read). concentration,
+/// where not null, takes the pairs' concentration terms in the same loop
+/// (as add_concentration_terms).
 void add_fluid_pair_terms(Numerics::Kernel kernel, bool uniform_h, double h_uniform, const FluidPairFields& fields,
-                          const PairParticle& i, const std::uint32_t* slots, std::uint32_t n, PairSums& sums);
+                          const PairParticle& i, const std::uint32_t* slots, std::uint32_t n, PairSums& sums,
+                          ConcentrationSums* concentration = nullptr);
+
+/// Adds the concentration terms of the pairs (i, slots[k]), k < n, to sums,
+/// with V_j = fields.volume (zero for a grain, which so counts as no
+/// water); the same requirements on the slots as add_fluid_pair_terms. For
+/// a particle that skips the pair terms (numerics.ballistic_skip): the same
+/// arithmetic as add_fluid_pair_terms's, in a loop of its own.
+void add_concentration_terms(Numerics::Kernel kernel, bool uniform_h, double h_uniform, const FluidPairFields& fields,
+                             const PairParticle& i, const std::uint32_t* slots, std::uint32_t n,
+                             ConcentrationSums& sums);
 
 }  // namespace awj::sph

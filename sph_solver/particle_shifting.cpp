@@ -27,34 +27,24 @@
 // 0.05 h, so that a particle of a splash, where C is far from smooth, is
 // not thrown across its kernel.
 //
+// C and grad C are summed by compute_rates over its own neighbour lists
+// (fluid_pair_terms.cpp, add_concentration_terms; the walls' dummies in its
+// wall loop), at the positions x^n and with the volumes m/rho of that
+// evaluation, the one the step's drift starts from: the shift costs no
+// neighbour search of its own (as DualSPHysics takes its shifting terms in
+// its force interaction). Here the shift is taken from them with the
+// particle's velocity and h at the drift.
+//
 // Positions only: v, and so the momentum and kinetic energy, are untouched.
-#include <algorithm>
 #include <cassert>
 #include <cmath>
 
 #include "sph_solver/fluid_dynamics.hpp"
-#include "sph_solver/kernel.hpp"
-#include "sph_solver/near_list.hpp"
 #include "sph_solver/parallel.hpp"
 
 namespace awj::sph {
 
-void FluidDynamics::compute_particle_shift(const Particles& particles, const NeighbourGrid& grid,
-                                           const WallParticles* walls, const NeighbourGrid* wall_grid,
-                                           const SurfacePlanes& planes, double dt) {
-  switch (numerics_.kernel) {
-    case Numerics::Kernel::WendlandC2:
-      compute_particle_shift_with<WendlandC2Kernel>(particles, grid, walls, wall_grid, planes, dt);
-      return;
-    case Numerics::Kernel::CubicSpline: break;
-  }
-  compute_particle_shift_with<CubicSplineKernel>(particles, grid, walls, wall_grid, planes, dt);
-}
-
-template <class KernelT>
-void FluidDynamics::compute_particle_shift_with(const Particles& particles, const NeighbourGrid& grid,
-                                                const WallParticles* walls, const NeighbourGrid* wall_grid,
-                                                const SurfacePlanes& planes, double dt) {
+void FluidDynamics::compute_particle_shift(const Particles& particles, const SurfacePlanes& planes, double dt) {
   const std::size_t n = particles.size();
   const auto count = static_cast<std::ptrdiff_t>(n);
   shift_x_.assign(n, 0.0);
@@ -62,80 +52,19 @@ void FluidDynamics::compute_particle_shift_with(const Particles& particles, cons
   shift_z_.assign(n, 0.0);
   const double coefficient = numerics_.shifting;
   if (!(coefficient > 0.0) || n == 0) return;
-  constexpr double support = KernelT::support_factor;
-  const double* h = particles.h.data();
-  const double* mass = particles.mass.data();
-  const double* rho = particles.rho.data();
+  assert(concentration_.size() == n && "compute_rates summed C and grad C of these particles");
   const std::uint8_t* material = particles.material.data();
   const int grain = grain_material_;
-  const bool with_walls = walls != nullptr && wall_grid != nullptr && walls->size() > 0;
-  const double h_fluid = largest_smoothing_length(h, count);
-  const double max_reach = support * h_fluid;
-  const double wall_reach = with_walls ? support * std::max(h_fluid, walls->h_max) : 0.0;
   const bool planes_set = particles.surface_plane.size() == n;
-  // The neighbours' fields in slot order, the particles taken in slot order
-  // and the candidates filtered by the rates' compacting distance test
-  // (near_list.hpp, eight at a time): the pair loop streams through memory
-  // the grid has sorted by cell. It was 40 % of the SPH solver's time on
-  // awjm_coarse_100MPa as a one-candidate-at-a-time loop in particle order;
-  // the sums are the same but for r^2, which the vector test may contract to
-  // fused multiply-adds (a round-off difference, the rates' own r^2).
-  assert(grid.size() == n && "every particle has a slot in the grid of x^n");
-  const std::uint32_t* sorted = grid.sorted_particles();
-  shift_volume_.resize(n);
-  shift_h_.resize(n);
-  shift_grain_.resize(n);
 #pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
-  for (std::ptrdiff_t k = 0; k < count; ++k) {
-    const std::uint32_t j = sorted[k];
-    shift_volume_[k] = mass[j] / rho[j];
-    shift_h_[k] = h[j];
-    shift_grain_[k] = material[j] == grain;
-  }
-  const double* slot_x = grid.sorted_x();
-  const double* slot_y = grid.sorted_y();
-  const double* slot_z = grid.sorted_z();
-  const double* volume = shift_volume_.data();
-  const double* hs = shift_h_.data();
-  const std::uint8_t* is_grain = shift_grain_.data();
-#pragma omp parallel
-  {
-  NearList list;
-#pragma omp for schedule(dynamic, 64)
-  for (std::ptrdiff_t aa = 0; aa < count; ++aa) {
-    const auto a = static_cast<std::uint32_t>(aa);  // slot of the particle
-    const std::size_t i = sorted[a];
-    if (is_grain[a]) continue;  // a grain is not fluid: it keeps its path
-    const double hi = hs[a];
-    double c = volume[a] * KernelT::value(0.0, hi);
-    double gx = 0.0, gy = 0.0, gz = 0.0;
-    // The candidates within the largest reach, compacted (near_list.hpp).
-    for_each_pair_near(grid, slot_x[a], slot_y[a], slot_z[a], max_reach, a, list,
-                       [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
-      if (is_grain[k]) return;
-      const double hij = 0.5 * (hi + hs[k]);
-      const double reach = support * hij;
-      if (r2 >= reach * reach) return;
-      const double r = std::sqrt(r2);
-      const double vj = volume[k];
-      c += vj * KernelT::value(r, hij);
-      const double f = vj * KernelT::gradient_factor(r, hij);
-      gx += f * dx; gy += f * dy; gz += f * dz;
-    });
-    if (with_walls) {
-      wall_grid->for_each_near(particles.x[i], particles.y[i], particles.z[i], wall_reach,
-                               [&](std::uint32_t w, double dx, double dy, double dz, double r2) {
-        const double hiw = 0.5 * (hi + walls->h[w]);
-        const double reach = support * hiw;
-        if (r2 >= reach * reach) return;
-        const double r = std::sqrt(r2);
-        c += walls->volume[w] * KernelT::value(r, hiw);
-        const double f = walls->volume[w] * KernelT::gradient_factor(r, hiw);
-        gx += f * dx; gy += f * dy; gz += f * dz;
-      });
-    }
+  for (std::ptrdiff_t ii = 0; ii < count; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    if (material[i] == grain) continue;  // a grain is not fluid: it keeps its path
+    const double c = concentration_[i], gx = concentration_gx_[i], gy = concentration_gy_[i],
+                 gz = concentration_gz_[i];
     const std::int32_t plane = planes_set ? particles.surface_plane[i] : -1;
     if (plane < 0 && c < kShiftFreeSurface) continue;
+    const double hi = particles.h[i];
     const double speed = std::sqrt(particles.vx[i] * particles.vx[i] + particles.vy[i] * particles.vy[i] +
                                    particles.vz[i] * particles.vz[i]);
     const double diffusion = coefficient * hi * speed * dt;
@@ -156,7 +85,6 @@ void FluidDynamics::compute_particle_shift_with(const Particles& particles, cons
     shift_x_[i] = scale * sx;
     shift_y_[i] = scale * sy;
     shift_z_[i] = scale * sz;
-  }
   }
 }
 

@@ -240,13 +240,11 @@ void Solver::update_smoothing_length(double half_dt) {
 void Solver::drift(double dt) {
   Particles& q = particles_;
   const auto count = static_cast<std::ptrdiff_t>(q.size());
-  // Both corrections are taken on the grid of x^n (built by the last
+  // Both corrections are taken at x^n (the positions of the last
   // recompute_rates), before any particle moves.
   const bool xsph = config_.numerics.xsph > 0.0, shifting = config_.numerics.shifting > 0.0;
   if (xsph) dynamics_.compute_xsph_correction(q, grid_);
-  if (shifting)
-    dynamics_.compute_particle_shift(q, grid_, walls_.size() > 0 ? &walls_ : nullptr,
-                                     walls_.size() > 0 ? &wall_grid_ : nullptr, planes_, dt);
+  if (shifting) dynamics_.compute_particle_shift(q, planes_, dt);
   if (!xsph && !shifting) {
 #pragma omp parallel for schedule(static) if (count >= kMinParallelParticles)
     for (std::ptrdiff_t i = 0; i < count; ++i) {

@@ -18,7 +18,7 @@
 // wall particles' geometry, the neighbour grids (rebuilt below from the saved
 // positions and the reach they were built for, which makes the same cells and
 // slot order), and scratch buffers that each pass fills before reading
-// (XSPH and shift displacements, the shift's and the walls' slot fields, the
+// (XSPH and shift displacements, the walls' slot fields, the
 // grains' sums, the ballistic runs, per-thread wall sums, the removal mask,
 // an inlet's layer materials).
 #include <cstdint>
@@ -204,10 +204,17 @@ void FluidDynamics::visit_state(Visitor& v) {
   v.array("wall_force", wall_force_);
   v.array("wall_power", wall_power_);
   v.scalar("h_max", h_max_);
+  // Read by the particle shift of the next step's drift.
+  v.array("concentration", concentration_);
+  v.array("concentration_gx", concentration_gx_);
+  v.array("concentration_gy", concentration_gy_);
+  v.array("concentration_gz", concentration_gz_);
   if constexpr (!Visitor::saving) {
     for (const std::vector<double>* field : {&s.vy, &s.vz, &s.rho, &s.c, &s.h, &s.mass, &s.p_over_rho2, &s.volume, &s.slope, &s.material})
       state_detail::require_size(*field, s.vx.size(), "a slot field");
     state_detail::require_size(wall_force_, 3 * wall_power_.size(), "dynamics.wall_force");
+    for (const std::vector<double>* field : {&concentration_gx_, &concentration_gy_, &concentration_gz_})
+      state_detail::require_size(*field, concentration_.size(), "a concentration field");
   }
 }
 

@@ -1,6 +1,8 @@
 // The vector pair loop against the equations written out pair by pair with
 // the kernels of kernel.hpp (Monaghan 1992 momentum, energy and Pi_ij;
-// Monaghan 2005 continuity; Molteni & Colagrossi 2009 delta-SPH).
+// Monaghan 2005 continuity; Molteni & Colagrossi 2009 delta-SPH; the
+// particle concentration C and grad C of Lind et al. 2012's shifting, both
+// in the pair loop and in the loop of its own that ballistic particles take).
 
 #include <gtest/gtest.h>
 
@@ -29,6 +31,7 @@ struct Neighbours {
 // The sums and, per sum, the sum of the magnitudes of its terms.
 struct Reference {
   PairSums sums, magnitude;
+  ConcentrationSums concentration, concentration_magnitude;
 };
 
 template <class KernelT>
@@ -59,6 +62,15 @@ Reference pair_by_pair(const Neighbours& nb, const PairParticle& i, const std::v
       *magnitudes[k] += std::abs(terms[k]);
     }
     ref.sums.mu_max = std::max(ref.sums.mu_max, std::abs(mu));
+    const double c_terms[] = {nb.volume[j] * KernelT::value(r, hij), nb.volume[j] * f * dx, nb.volume[j] * f * dy,
+                              nb.volume[j] * f * dz};
+    double* c_sums[] = {&ref.concentration.c, &ref.concentration.gx, &ref.concentration.gy, &ref.concentration.gz};
+    double* c_magnitudes[] = {&ref.concentration_magnitude.c, &ref.concentration_magnitude.gx,
+                              &ref.concentration_magnitude.gy, &ref.concentration_magnitude.gz};
+    for (int k = 0; k < 4; ++k) {
+      *c_sums[k] += c_terms[k];
+      *c_magnitudes[k] += std::abs(c_terms[k]);
+    }
   }
   return ref;
 }
@@ -111,6 +123,25 @@ void expect_lanes_match(Numerics::Kernel kernel, bool uniform_h) {
   EXPECT_NEAR(lanes.diffusion, ref.sums.diffusion, kRoundOff * ref.magnitude.diffusion);
   EXPECT_NEAR(lanes.de, ref.sums.de, kRoundOff * ref.magnitude.de);
   EXPECT_NEAR(lanes.mu_max, ref.sums.mu_max, kRoundOff * ref.sums.mu_max);
+
+  // With the concentration taken in the same loop the pair sums are those
+  // above, and C and grad C the pair-by-pair ones; and so they are from the
+  // ballistic particles' loop.
+  PairSums with;
+  ConcentrationSums fused, alone;
+  add_fluid_pair_terms(kernel, uniform_h, h0, nb.fields(), i, slots.data(), 171, with, &fused);
+  add_fluid_pair_terms(kernel, uniform_h, h0, nb.fields(), i, slots.data() + 171, count - 171, with, &fused);
+  add_concentration_terms(kernel, uniform_h, h0, nb.fields(), i, slots.data(), 171, alone);
+  add_concentration_terms(kernel, uniform_h, h0, nb.fields(), i, slots.data() + 171, count - 171, alone);
+  EXPECT_NEAR(with.ax, lanes.ax, kRoundOff * ref.magnitude.ax);
+  EXPECT_NEAR(with.de, lanes.de, kRoundOff * ref.magnitude.de);
+  ASSERT_GT(ref.concentration.c, 0.0);
+  for (const ConcentrationSums& got : {fused, alone}) {
+    EXPECT_NEAR(got.c, ref.concentration.c, kRoundOff * ref.concentration_magnitude.c);
+    EXPECT_NEAR(got.gx, ref.concentration.gx, kRoundOff * ref.concentration_magnitude.gx);
+    EXPECT_NEAR(got.gy, ref.concentration.gy, kRoundOff * ref.concentration_magnitude.gy);
+    EXPECT_NEAR(got.gz, ref.concentration.gz, kRoundOff * ref.concentration_magnitude.gz);
+  }
 }
 
 TEST(FluidPairTerms, CubicSplineLanesAreThePairByPairSumsWithOneH) {

@@ -79,7 +79,10 @@ Shifted shift(const Particles& q, const SurfacePlanes& planes = {}, const WallPa
   grid.build(q, 2.0 * q.h[0]);
   NeighbourGrid wall_grid;
   if (walls) wall_grid.build(walls->x.data(), walls->y.data(), walls->z.data(), walls->size(), 2.0 * q.h[0]);
-  dynamics.compute_particle_shift(q, grid, walls, walls ? &wall_grid : nullptr, planes, kDt);
+  // C and grad C are the rates' sums (particle_shifting.cpp).
+  Particles rated = q;
+  dynamics.compute_rates(rated, grid, walls, walls ? &wall_grid : nullptr, walls ? 1 : 0, {});
+  dynamics.compute_particle_shift(q, planes, kDt);
   return {dynamics.shift_x(), dynamics.shift_y(), dynamics.shift_z()};
 }
 
