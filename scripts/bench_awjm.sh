@@ -4,8 +4,8 @@
 # (fem.mixed_time_integration, sph.numerics.ballistic_skip) and with every one
 # off, one after the other on this machine; prints both wall times, their
 # ratio, and the difference in depth, eroded volume, plastic work and energy
-# residual. Not a test (about an hour on 2 cores, the default case's two
-# runs 26 minutes each; awjm_100MPa_viscous takes 6); docs/performance.md
+# residual. Not a test (about 45 minutes on 2 cores, the default case's two
+# runs 20 minutes each; awjm_100MPa_viscous takes 6); docs/performance.md
 # has its last tables.
 #   scripts/bench_awjm.sh [--out DIR] [CASE ...]   default cases: awjm_100MPa awjm_paper_mesh
 set -euo pipefail
