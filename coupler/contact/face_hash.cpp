@@ -178,16 +178,4 @@ std::span<const int> FaceHash::candidates(const Eigen::Vector3d& p) const {
   return {faces_.data() + cell_begin_[j], static_cast<std::size_t>(cell_begin_[j + 1] - cell_begin_[j])};
 }
 
-bool FaceHash::inflated_box_contains(int face, const Eigen::Vector3d& p) const {
-  return p.x() >= box_min_x_[face] && p.x() <= box_max_x_[face] && p.y() >= box_min_y_[face] &&
-         p.y() <= box_max_y_[face] && p.z() >= box_min_z_[face] && p.z() <= box_max_z_[face];
-}
-
-double FaceHash::lower_distance(int face, const Eigen::Vector3d& p) const {
-  const double dx = std::max({own_min_x_[face] - p.x(), 0.0, p.x() - own_max_x_[face]});
-  const double dy = std::max({own_min_y_[face] - p.y(), 0.0, p.y() - own_max_y_[face]});
-  const double dz = std::max({own_min_z_[face] - p.z(), 0.0, p.z() - own_max_z_[face]});
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
-}
-
 }  // namespace awj::coupler

@@ -4,6 +4,8 @@
 // their product (bucket sort of LS-DYNA / OpenRadioss TYPE7 search, reduced
 // to one cell per query by inflating the segment boxes instead).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -24,12 +26,22 @@ class FaceHash {
   // Faces whose inflated box overlaps the cell containing p, ascending.
   std::span<const int> candidates(const Eigen::Vector3d& p) const;
 
-  // Cheap rejection before the closest-point projection.
-  bool inflated_box_contains(int face, const Eigen::Vector3d& p) const;
+  // Cheap rejection before the closest-point projection. Inline: it runs
+  // for every candidate of every query (a fifth of the coupler's time on the
+  // default AWJM case as a call).
+  bool inflated_box_contains(int face, const Eigen::Vector3d& p) const {
+    return p.x() >= box_min_x_[face] && p.x() <= box_max_x_[face] && p.y() >= box_min_y_[face] &&
+           p.y() <= box_max_y_[face] && p.z() >= box_min_z_[face] && p.z() <= box_max_z_[face];
+  }
   // Distance from p to the face's own bounding box (its corners', not
   // inflated): no point of the face is nearer, so a face whose bound exceeds
   // the best distance found so far need not be projected.
-  double lower_distance(int face, const Eigen::Vector3d& p) const;
+  double lower_distance(int face, const Eigen::Vector3d& p) const {
+    const double dx = std::max({own_min_x_[face] - p.x(), 0.0, p.x() - own_max_x_[face]});
+    const double dy = std::max({own_min_y_[face] - p.y(), 0.0, p.y() - own_max_y_[face]});
+    const double dz = std::max({own_min_z_[face] - p.z(), 0.0, p.z() - own_max_z_[face]});
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
 
   double face_extent(int face) const { return face_extent_[face]; }
   double cell_size() const { return cell_size_; }
