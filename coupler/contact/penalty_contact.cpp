@@ -84,8 +84,13 @@ const ContactResult& PenaltyContact::compute(const ParticleInterface& particles,
   find_and_resolve_contacts(predicted_particles_, predicted_surface_, parameters, window, reference);
   carry_penetrations(predicted_particles_);
   if (parameters.spread_reaction) patch_.prepare(predicted_surface_);
+  // A hash built with radius R holds, in a point's cell, every face with a
+  // node within R of the point (its box padded by R on every axis); the
+  // contact's own hash_ so serves patches of the particle's own radius only.
   if (parameters.spread_reaction && parameters.fluid_patch_radius > 0.0)
-    fluid_patch_hash_.build(predicted_surface_, 0.5 * parameters.fluid_patch_radius);
+    fluid_patch_hash_.build(predicted_surface_, parameters.fluid_patch_radius);
+  if (parameters.spread_reaction && parameters.reaction_radius_scale > 1.0)
+    scaled_patch_hash_.build(predicted_surface_, parameters.reaction_radius_scale * max_radius);
   scatter_reactions(predicted_particles_, predicted_surface_, parameters);
   count_particles_behind(predicted_particles_);
   return result_;
@@ -299,7 +304,8 @@ void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const
     const Eigen::Vector3d force(result_.particle_fx[i], result_.particle_fy[i], result_.particle_fz[i]);
     const bool solid = !particles.solid.empty() && particles.solid[i];
     const bool fluid = fluid_patch && !solid;
-    if (!spread || !patch_.spread(fluid ? fluid_patch_hash_ : hash_, surface, face, {point_x_[i], point_y_[i], point_z_[i]},
+    const FaceHash& patch_hash = fluid ? fluid_patch_hash_ : parameters.reaction_radius_scale > 1.0 ? scaled_patch_hash_ : hash_;
+    if (!spread || !patch_.spread(patch_hash, surface, face, {point_x_[i], point_y_[i], point_z_[i]},
                                   {normal_x_[i], normal_y_[i], normal_z_[i]},
                                   fluid ? parameters.fluid_patch_radius
                                         : parameters.reaction_radius_scale * particles.radius[i],

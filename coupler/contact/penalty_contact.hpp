@@ -90,7 +90,10 @@ class PenaltyContact {
   void count_particles_behind(const ParticleInterface& particles);
 
   FaceHash hash_;
-  FaceHash fluid_patch_hash_;  // the faces within fluid_patch_radius, when set
+  // The faces within a patch's radius of a point, for the reactions spread
+  // wider than the contact radius (reaction_patch.hpp): a fluid particle's
+  // over fluid_patch_radius, any other over reaction_radius_scale r.
+  FaceHash fluid_patch_hash_, scaled_patch_hash_;
   // Both sides moved to mid-window; buffers reused from window to window.
   ParticleInterface predicted_particles_;
   SurfaceInterface predicted_surface_;

@@ -41,7 +41,9 @@ class ReactionPatch {
   // nodes, when the face is not smaller than radius / 1.5 or no node faces
   // the point within the radius: the caller uses the shape functions. The
   // hash must hold every face with a node within `radius` of the point in
-  // the point's cell (FaceHash::build with a particle radius >= radius / 2).
+  // the point's cell (FaceHash::build with a particle radius >= radius: its
+  // boxes are padded by that radius across the face, by twice it along the
+  // normal).
   bool weigh(const FaceHash& hash, const SurfaceInterface& surface, int face, const Eigen::Vector3d& point,
              const Eigen::Vector3d& normal, double radius);
   const std::vector<int>& nodes() const { return nodes_; }

@@ -87,8 +87,9 @@ const SupportPlanes& SurfaceSupport::find(const ParticleInterface& particles, co
       normal_[3 * i + d] = s.normal[d];
     }
   }
-  // The reactions' patches, within the reach the hash holds.
-  patch_radius = std::min(patch_radius, reach);
+  // The reactions' patches, within the radius the hash holds every face
+  // with a node in: its boxes are padded by reach / 2 (reaction_patch.hpp).
+  patch_radius = std::min(patch_radius, 0.5 * reach);
   if (patch_radius > 0.0) patch_.prepare(surface);
   for (std::size_t i = 0; i < n; ++i) {
     const int face = face_[i];

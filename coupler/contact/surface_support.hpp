@@ -50,8 +50,9 @@ class SurfaceSupport {
   /// The planes of the particles whose centre is outside the solid, within
   /// `reach` of the surface and nearest to a point inside a face, not on its
   /// rim (the nearest-face rules of nearest_face.hpp, with the reach as
-  /// radius). Each plane's reaction is spread over `patch_radius` (0: the
-  /// shape functions of its face at the point). Buffers are reused.
+  /// radius). Each plane's reaction is spread over `patch_radius`, at most
+  /// reach / 2 (0: the shape functions of its face at the point). Buffers
+  /// are reused.
   const SupportPlanes& find(const ParticleInterface& particles, const SurfaceInterface& surface, double reach,
                             double patch_radius);
 

@@ -98,8 +98,40 @@ TEST(ReactionPatch, AContactRadiusHalfThePatchesLoadsTheNodesWithinTheScaledRadi
   }
   EXPECT_EQ(loaded, within);
   EXPECT_NEAR(sum, -fz, 1e-12 * fz);
-  c.reaction_radius_scale = 2.5;  // beyond what the face hash holds
+  c.reaction_radius_scale = 2.5;  // outside the accepted [1, 2]
   EXPECT_THROW(contact.compute(p, surface, c, 1e-4), std::invalid_argument);
+}
+
+// The nodes a patch loads do not depend on where the point falls in the
+// face hash's cells: with the contact radius half the patch's and with a
+// fluid patch twice the particle's radius, a particle moved across a cell
+// in steps of 0.37 grid spacings loads every node within the patch radius
+// (the hash's faces reach every point within that radius of them).
+TEST(ReactionPatch, EveryNodeWithinThePatchIsLoadedWhereverThePointFallsInTheHashCells) {
+  const SurfaceInterface surface = flat_grid();
+  for (int k = 0; k < 14; ++k) {
+    const double x = 0.2 + 0.37 * kSpacing * k, y = 0.2 + 0.23 * kSpacing * k;
+    for (const bool fluid_patch : {false, true}) {
+      ParticleInterface p;
+      const double radius = fluid_patch ? kRadius : 0.5 * kRadius;
+      add_particle(p, {x, y, radius - 0.5 * kDepth}, Eigen::Vector3d::Zero(), 1e-3, radius);
+      ContactParameters c = spreading();
+      if (fluid_patch) c.fluid_patch_radius = 2.0 * kRadius;
+      else c.reaction_radius_scale = 2.0;
+      const double reach = fluid_patch ? 2.0 * kRadius : kRadius;
+      PenaltyContact contact;
+      const ContactResult& r = contact.compute(p, surface, c, 1e-4);
+      ASSERT_EQ(r.active_pairs, 1);
+      const double fz = r.particle_fz[0];
+      ASSERT_GT(fz, 0.0);
+      int loaded = 0, within = 0;
+      for (std::size_t n = 0; n < surface.node_count(); ++n) {
+        within += std::hypot(surface.x[n] - x, surface.y[n] - y) < reach * (1 - 1e-9);
+        loaded += std::abs(r.node_fz[n]) > 1e-9 * fz;
+      }
+      EXPECT_EQ(loaded, within) << (fluid_patch ? "fluid patch" : "scaled radius") << " at x = " << x << ", y = " << y;
+    }
+  }
 }
 
 // With surface support a fluid particle's reaction covers the support's
