@@ -41,6 +41,24 @@ ContactParameters spreading() {
   return c;
 }
 
+// The nodes the reaction loaded (more than 1e-9 of the particle's normal
+// force fz), those within `reach` of (x, y) on the grid, and the sum of the
+// nodes' normal forces.
+struct Loaded {
+  int loaded = 0, within = 0;
+  double sum = 0;
+};
+Loaded loaded_nodes(const SurfaceInterface& surface, const ContactResult& r, double x, double y, double reach) {
+  Loaded out;
+  const double fz = r.particle_fz[0];
+  for (std::size_t n = 0; n < surface.node_count(); ++n) {
+    out.within += std::hypot(surface.x[n] - x, surface.y[n] - y) < reach * (1 - 1e-9);
+    out.loaded += std::abs(r.node_fz[n]) > 1e-9 * fz;
+    out.sum += r.node_fz[n];
+  }
+  return out;
+}
+
 TEST(ReactionPatch, ASpreadReactionLoadsTheNodesWithinTheRadiusAndKeepsMomentumAndCentre) {
   const SurfaceInterface surface = flat_grid();
   const ParticleInterface particle = pressed_particle();
@@ -88,16 +106,9 @@ TEST(ReactionPatch, AContactRadiusHalfThePatchesLoadsTheNodesWithinTheScaledRadi
   ASSERT_EQ(r.active_pairs, 1);
   const double fz = r.particle_fz[0];
   ASSERT_GT(fz, 0.0);
-  int loaded = 0, within = 0;
-  double sum = 0;
-  for (std::size_t n = 0; n < surface.node_count(); ++n) {
-    const double d = std::hypot(surface.x[n] - 0.2, surface.y[n] - 0.2);
-    within += d < kRadius * (1 - 1e-9);
-    loaded += std::abs(r.node_fz[n]) > 1e-9 * fz;
-    sum += r.node_fz[n];
-  }
-  EXPECT_EQ(loaded, within);
-  EXPECT_NEAR(sum, -fz, 1e-12 * fz);
+  const Loaded nodes = loaded_nodes(surface, r, 0.2, 0.2, kRadius);
+  EXPECT_EQ(nodes.loaded, nodes.within);
+  EXPECT_NEAR(nodes.sum, -fz, 1e-12 * fz);
   c.reaction_radius_scale = 2.5;  // outside the accepted [1, 2]
   EXPECT_THROW(contact.compute(p, surface, c, 1e-4), std::invalid_argument);
 }
@@ -122,14 +133,10 @@ TEST(ReactionPatch, EveryNodeWithinThePatchIsLoadedWhereverThePointFallsInTheHas
       PenaltyContact contact;
       const ContactResult& r = contact.compute(p, surface, c, 1e-4);
       ASSERT_EQ(r.active_pairs, 1);
-      const double fz = r.particle_fz[0];
-      ASSERT_GT(fz, 0.0);
-      int loaded = 0, within = 0;
-      for (std::size_t n = 0; n < surface.node_count(); ++n) {
-        within += std::hypot(surface.x[n] - x, surface.y[n] - y) < reach * (1 - 1e-9);
-        loaded += std::abs(r.node_fz[n]) > 1e-9 * fz;
-      }
-      EXPECT_EQ(loaded, within) << (fluid_patch ? "fluid patch" : "scaled radius") << " at x = " << x << ", y = " << y;
+      ASSERT_GT(r.particle_fz[0], 0.0);
+      const Loaded nodes = loaded_nodes(surface, r, x, y, reach);
+      EXPECT_EQ(nodes.loaded, nodes.within)
+          << (fluid_patch ? "fluid patch" : "scaled radius") << " at x = " << x << ", y = " << y;
     }
   }
 }
@@ -148,16 +155,10 @@ TEST(ReactionPatch, AFluidParticleCoversTheFluidPatchRadiusAndASolidOneItsOwn) {
     PenaltyContact contact;
     const ContactResult& r = contact.compute(p, surface, c, 1e-4);
     ASSERT_EQ(r.active_pairs, 1);
-    const double fz = r.particle_fz[0], reach = solid ? kRadius : kPatch;
-    int loaded = 0, within = 0;
-    double sum = 0;
-    for (std::size_t n = 0; n < surface.node_count(); ++n) {
-      within += std::hypot(surface.x[n] - 0.2, surface.y[n] - 0.2) < reach * (1 - 1e-9);
-      loaded += std::abs(r.node_fz[n]) > 1e-9 * fz;
-      sum += r.node_fz[n];
-    }
-    EXPECT_EQ(loaded, within) << (solid ? "solid" : "fluid");
-    EXPECT_NEAR(sum, -fz, 1e-12 * fz);
+    const double fz = r.particle_fz[0];
+    const Loaded nodes = loaded_nodes(surface, r, 0.2, 0.2, solid ? kRadius : kPatch);
+    EXPECT_EQ(nodes.loaded, nodes.within) << (solid ? "solid" : "fluid");
+    EXPECT_NEAR(nodes.sum, -fz, 1e-12 * fz);
   }
 }
 
