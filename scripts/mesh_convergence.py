@@ -103,6 +103,15 @@ def refined_case(text, level, ratio, path):
     return name, out.replace(title.group(0), f'title: "{name}"', 1)
 
 
+def write_case(text, level, ratio, path, out):
+    """Writes mesh `level`'s case to OUT/cases/; returns its name and path."""
+    name, case = refined_case(text, level, ratio, path)
+    case_path = os.path.join(out, "cases", name + ".textproto")
+    with open(case_path, "w") as f:
+        f.write(case)
+    return name, case_path
+
+
 def observed_order(values, ratio):
     f0, f1, f2 = values[-3:]
     d1, d2 = f1 - f0, f2 - f1
@@ -116,10 +125,7 @@ def check_cases(text, levels, meshes, args, out):
     coupler = os.path.join(os.environ.get("AWJ_BIN_DIR", os.path.join(ROOT, "build", "bin")), "coupler")
     refused = 0
     for level, mesh in zip(levels, meshes):
-        name, case = refined_case(text, level, args.ratio, args.case)
-        path = os.path.join(out, "cases", name + ".textproto")
-        with open(path, "w") as f:
-            f.write(case)
+        name, path = write_case(text, level, args.ratio, args.case, out)
         cells = " x ".join(map(str, mesh))
         r = subprocess.run([coupler, "--check", "--case", path], capture_output=True, text=True)
         if r.returncode == 0:
@@ -152,10 +158,7 @@ def main(argv):
         return check_cases(text, levels, meshes, args, out)
     rows = []
     for index, level in enumerate(levels):
-        name, case = refined_case(text, level, args.ratio, args.case)
-        case_path = os.path.join(out, "cases", name + ".textproto")
-        with open(case_path, "w") as f:
-            f.write(case)
+        name, case_path = write_case(text, level, args.ratio, args.case, out)
         run_dir = os.path.join(out, "runs", name)
         result = subprocess.run([os.path.join(ROOT, "run_coupled.sh"), case_path, "--out", run_dir,
                                  "--bind", f"tcp://127.0.0.1:{24100 + index}"],

@@ -350,8 +350,11 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
                              concentration ? &near : nullptr);
     });
     if (concentration) near.c += volume[a] * KernelT::value(0.0, hi);  // i's own share
+    auto store_concentration = [&] {
+      if (concentration) c_out[i] = near.c, cgx_out[i] = near.gx, cgy_out[i] = near.gy, cgz_out[i] = near.gz;
+    };
     if (skipped) {  // no wall is near a ballistic particle (ballistic_skip.cpp)
-      c_out[i] = near.c; cgx_out[i] = near.gx; cgy_out[i] = near.gy; cgz_out[i] = near.gz;
+      store_concentration();
       continue;
     }
     double axi = sums.ax, ayi = sums.ay, azi = sums.az, divergence = sums.divergence, dei = sums.de;
@@ -397,9 +400,7 @@ void FluidDynamics::compute_rates_with(Particles& particles, const NeighbourGrid
         }
       });
     }
-    if (concentration) {
-      c_out[i] = near.c; cgx_out[i] = near.gx; cgy_out[i] = near.gy; cgz_out[i] = near.gz;
-    }
+    store_concentration();
 
     ax[i] = axi; ay[i] = ayi; az[i] = azi;
     drho_dt[i] = drhoi + rhoi * divergence;

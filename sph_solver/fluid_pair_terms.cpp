@@ -71,6 +71,21 @@ struct WendlandC2Lanes {
   }
 };
 
+// One pair's share of particle shifting's C and grad C, V_j W_ij and
+// V_j grad W_ij (fk the pair's gradient factor, zero beyond its support, as
+// is W; V_j = 0 for a grain): the one arithmetic of both loops below, so
+// that a ballistic particle's sums are the pair loop's.
+template <class Lanes>
+inline __attribute__((always_inline)) void add_concentration_pair(double vj, double q, double sigma, double fk,
+                                                                  double dx, double dy, double dz, double& c,
+                                                                  double& gx, double& gy, double& gz) {
+  c += vj * Lanes::value(q, sigma);
+  const double g = vj * fk;
+  gx += g * dx;
+  gy += g * dy;
+  gz += g * dz;
+}
+
 template <class Lanes, bool uniform, bool riemann, bool with_concentration>
 inline __attribute__((always_inline)) void pair_terms(double h_uniform, const FluidPairFields& f,
                                                       const PairParticle& i, const std::uint32_t* slots,
@@ -167,13 +182,8 @@ inline __attribute__((always_inline)) void pair_terms(double h_uniform, const Fl
     // Energy, Monaghan 1992 sect. 3-4: 1/2 sum m_j (..+Pi_ij) v_ij.gradW_ij.
     sum_de += 0.5 * mj * work_ij;
     if constexpr (with_concentration) {
-      // Particle shifting's C and grad C, as concentration_terms below takes them.
       const double sigma = uniform ? sigma_uniform : Lanes::value_scale(inverse_h);
-      sum_c += vj * Lanes::value(q, sigma);
-      const double g = vj * fk;
-      sum_cx += g * dx;
-      sum_cy += g * dy;
-      sum_cz += g * dz;
+      add_concentration_pair<Lanes>(vj, q, sigma, fk, dx, dy, dz, sum_c, sum_cx, sum_cy, sum_cz);
     }
   }
   if constexpr (with_concentration) {
@@ -214,14 +224,8 @@ inline __attribute__((always_inline)) void concentration_terms(double h_uniform,
     const double s = uniform ? s_uniform : Lanes::scale(inverse_h);
     const double sigma = uniform ? sigma_uniform : Lanes::value_scale(inverse_h);
     const double q = std::sqrt(r2) * inverse_h;
-    // V_j W_ij and V_j grad W_ij; both zero beyond the pair's support, and
-    // for a grain (V_j = 0). The same arithmetic as in pair_terms.
-    const double vj = volume[j];
-    sum_c += vj * Lanes::value(q, sigma);
-    const double g = vj * Lanes::gradient_factor(q, s);
-    sum_gx += g * dx;
-    sum_gy += g * dy;
-    sum_gz += g * dz;
+    add_concentration_pair<Lanes>(volume[j], q, sigma, Lanes::gradient_factor(q, s), dx, dy, dz, sum_c, sum_gx,
+                                  sum_gy, sum_gz);
   }
   sums.c += sum_c;
   sums.gx += sum_gx;

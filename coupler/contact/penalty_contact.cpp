@@ -304,7 +304,8 @@ void PenaltyContact::scatter_reactions(const ParticleInterface& particles, const
     const Eigen::Vector3d force(result_.particle_fx[i], result_.particle_fy[i], result_.particle_fz[i]);
     const bool solid = !particles.solid.empty() && particles.solid[i];
     const bool fluid = fluid_patch && !solid;
-    const FaceHash& patch_hash = fluid ? fluid_patch_hash_ : parameters.reaction_radius_scale > 1.0 ? scaled_patch_hash_ : hash_;
+    const FaceHash& own_hash = parameters.reaction_radius_scale > 1.0 ? scaled_patch_hash_ : hash_;
+    const FaceHash& patch_hash = fluid ? fluid_patch_hash_ : own_hash;
     if (!spread || !patch_.spread(patch_hash, surface, face, {point_x_[i], point_y_[i], point_z_[i]},
                                   {normal_x_[i], normal_y_[i], normal_z_[i]},
                                   fluid ? parameters.fluid_patch_radius
